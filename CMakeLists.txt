@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(frictune VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRICTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FRICTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FRICTUNE_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+option(FRICTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Project-wide warnings and instruction set, applied to every target defined below.
+add_compile_options(-Wall -Wextra)
+if(FRICTUNE_NATIVE)
+  add_compile_options(-march=native)
+  # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when
+  # Eigen vectorises exp (GCC bug 105593); the warning is not about this code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+if(FRICTUNE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lib)
+add_subdirectory(apps)
+
+if(FRICTUNE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FRICTUNE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# Installation: library, headers and a package configuration for find_package(frictune).
+include(CMakePackageConfigHelpers)
+install(TARGETS frictune EXPORT frictuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS frictune_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY lib/include/frictune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT frictuneTargets NAMESPACE frictune::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frictune)
+configure_package_config_file(cmake/frictuneConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/frictuneConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frictune)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/frictuneConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/frictuneConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/frictuneConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frictune)

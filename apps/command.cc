@@ -1,0 +1,36 @@
+#include "command.h"
+
+#include <unistd.h>
+
+#include <iostream>
+
+namespace frictune::cli {
+
+void AddDriveOptions(CLI::App& command, Drive* drive) {
+  command.add_option("--gear-ratio", drive->gear_ratio,
+                     "Total transmission ratio i1 (torque = i1*eta1*kT*current)")
+      ->capture_default_str();
+  command.add_option("--efficiency", drive->efficiency, "Reducer efficiency eta1 in (0, 1]")
+      ->capture_default_str();
+  command.add_option("--torque-constant", drive->torque_constant,
+                     "Motor torque constant kT [N*m/A]")
+      ->capture_default_str();
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& warning : warnings) std::cerr << "warning: " << warning << '\n';
+}
+
+Progress::Progress(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)) {}
+
+Progress::~Progress() {
+  if (shown_) std::cerr << "\r\033[K" << std::flush;
+}
+
+void Progress::Update(const std::string& text) {
+  if (!enabled_) return;
+  std::cerr << "\r\033[K" << text << std::flush;
+  shown_ = true;
+}
+
+}  // namespace frictune::cli

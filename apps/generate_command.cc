@@ -1,0 +1,95 @@
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "command.h"
+#include "frictune/data/csv_reader.h"
+#include "frictune/data/synthetic.h"
+#include "frictune/report/fit_json.h"
+#include "frictune/report/output_file.h"
+
+namespace frictune::cli {
+namespace {
+
+struct GenerateOptions {
+  std::string params_path;
+  std::string preset;
+  double noise_sd = 0.0;
+  std::string speeds = "log:0.02:5:50";
+  std::uint64_t seed = 1;
+  std::string output_path;
+  std::string column = "torque";
+  Drive drive;
+};
+
+int RunGenerate(const GenerateOptions& options) {
+  const StribeckParameters params =
+      options.params_path.empty()
+          ? StribeckParameters::PaperTable2()
+          : StribeckParametersFromJson(ReadJsonFile(options.params_path), options.params_path);
+  Measurements data = GenerateStribeckSweep(params, ParseSpeedSweep(options.speeds),
+                                            options.noise_sd, options.seed);
+  std::vector<std::string> comments;
+  comments.push_back("synthetic constant-speed sweep made by frictune generate");
+  std::ostringstream origin;
+  origin << "parameters: " << (options.params_path.empty() ? "preset paper-table2"
+                                                          : options.params_path);
+  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+    origin << (i ? ", " : " (") << StribeckParameters::Names()[i] << " = " << params[i];
+  }
+  comments.push_back(origin.str() + ")");
+  std::ostringstream settings;
+  settings << "speeds " << options.speeds << ", torque noise sd " << options.noise_sd
+           << " N*m, seed " << options.seed;
+  if (options.column == "current") {
+    options.drive.Validate();
+    const double per_ampere = options.drive.TorquePerAmpere();
+    for (double& value : data.torque) value /= per_ampere;
+    settings << "; column current = torque / (i1*eta1*kT) with i1 = " << options.drive.gear_ratio
+             << ", eta1 = " << options.drive.efficiency
+             << ", kT = " << options.drive.torque_constant << " N*m/A";
+  }
+  comments.push_back(settings.str());
+  std::string csv = FormatMeasurementsCsv(data, comments);
+  if (options.column == "current") {
+    csv.replace(csv.find("speed,torque"), 12, "speed,current");
+  }
+  WriteFileAtomically(options.output_path, csv);
+  std::cout << "wrote " << data.size() << " rows to " << options.output_path << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void AddGenerateCommand(CLI::App& app, Runner* runner) {
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "generate",
+      "Make a synthetic constant-speed sweep from known Stribeck parameters, for testing\n"
+      "identifiers against the truth.\n"
+      "Example: frictune generate --preset paper-table2 --noise 0.02 --seed 7 -o sweep.csv");
+  auto* params = command->add_option("--params", options->params_path,
+                                     "Parameters: identify JSON (its 'params') or an object "
+                                     "of the eight names");
+  command->add_option("--preset", options->preset, "Named parameter set (default paper-table2)")
+      ->check(CLI::IsMember({"paper-table2"}))
+      ->excludes(params);
+  command->add_option("--noise", options->noise_sd, "Gaussian torque noise sd [N*m]")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--speeds", options->speeds,
+                      "log:MIN:MAX:N or lin:MIN:MAX:N (N magnitudes and their negatives),\n"
+                      "or a comma list of speeds [rad/s]")
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Noise seed")->capture_default_str();
+  command->add_option("--column", options->column,
+                      "Write 'torque' [N*m] or motor 'current' [A] through the drive")
+      ->check(CLI::IsMember({"torque", "current"}))
+      ->capture_default_str();
+  AddDriveOptions(*command, &options->drive);
+  command->add_option("-o,--output", options->output_path, "Output CSV")->required();
+  command->callback([options, runner] { *runner = [options] { return RunGenerate(*options); }; });
+}
+
+}  // namespace frictune::cli

@@ -1,0 +1,34 @@
+// frictune: identify friction of electromechanical joints, diagnose the model, and
+// simulate and tune the joint's position controller.
+
+#include <iostream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "frictune: identify, diagnose and compensate friction in electromechanical joints.\n"
+      "Run 'frictune COMMAND --help' for the options of one command."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "frictune 0.1.0");
+
+  frictune::cli::Runner runner;
+  frictune::cli::AddIdentifyCommand(app, &runner);
+  frictune::cli::AddGenerateCommand(app, &runner);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return runner();
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << '\n';
+    return 1;
+  }
+}

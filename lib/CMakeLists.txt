@@ -1,0 +1,17 @@
+add_library(frictune)
+add_library(frictune::frictune ALIAS frictune)
+
+target_include_directories(frictune PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(frictune PUBLIC cxx_std_17)
+target_link_libraries(frictune
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE Ceres::ceres NLopt::nlopt OpenMP::OpenMP_CXX Boost::headers)
+
+# One folder per concept; each adds its own sources to the target.
+add_subdirectory(src/data)
+add_subdirectory(src/friction)
+add_subdirectory(src/optimize)
+add_subdirectory(src/identify)
+add_subdirectory(src/report)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "frictune/data/measurements.h"
+#include "frictune/friction/stribeck.h"
+
+namespace frictune {
+
+// The identification objective of the paper, eqs. (28)-(30), for the asymmetric
+// Stribeck model over one set of measurements.
+//   e_I = torque_measured - T_f(x, speed)          eq. (28), [N*m]
+//   J_e = 1/2 sum e_I^2                            eq. (29), [N^2*m^2]
+//   f   = 1 / J_e                                  eq. (30)
+// Cost() is the hot path of every identifier: the two branches are held apart as
+// contiguous arrays so the exponential vectorises.
+class StribeckObjective {
+ public:
+  explicit StribeckObjective(const Measurements& data);
+
+  // J_e of eq. (29) at parameters x (eight values, eq. (27) order).
+  double Cost(const double* x) const;
+  // e_I of eq. (28) for every row, in the order of the measurements.
+  Eigen::VectorXd Residuals(const double* x) const;
+  // Root mean square of the residuals [N*m]: sqrt(2 J_e / N).
+  double Rms(const double* x) const;
+
+  std::size_t size() const { return speed_.size(); }
+  bool HasPositive() const { return rows_pos_ > 0; }
+  bool HasNegative() const { return rows_neg_ > 0; }
+
+ private:
+  std::vector<double> speed_, torque_;  // all rows, in measurement order
+  // Per branch: speed, and torque with the branch's direction folded in, so both
+  // branches evaluate as  |torque| - [Fc + (Fs - Fc) exp(-(v/vs)^2) + sigma |v|];
+  // padded to whole SIMD packets with rows of weight 0.
+  Eigen::ArrayXd speed_pos_, torque_pos_, weight_pos_, speed_neg_, torque_neg_, weight_neg_;
+  std::size_t rows_pos_ = 0, rows_neg_ = 0;
+};
+
+// Fitness of eq. (30).
+inline double Fitness(double cost) { return 1.0 / cost; }
+
+}  // namespace frictune

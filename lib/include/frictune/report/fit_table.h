@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+#include "frictune/identify/fit.h"
+
+namespace frictune {
+
+// A terminal table of one fit: each parameter with its unit and search bounds, then J_e,
+// the RMS residual (also as a share of the mean |torque|), evaluations and wall time.
+// `mean_abs_torque` is of the fitted data [N*m].
+std::string FormatFitTable(const Fit& fit, double mean_abs_torque);
+
+}  // namespace frictune

@@ -1,0 +1,1 @@
+target_sources(frictune PRIVATE drive.cc measurements.cc csv_reader.cc synthetic.cc)

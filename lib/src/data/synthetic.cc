@@ -1,0 +1,98 @@
+#include "frictune/data/synthetic.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace frictune {
+namespace {
+
+double ParseSpeed(const std::string& text, const std::string& specification) {
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [rest, error] = std::from_chars(begin, end, value);
+  if (text.empty() || error != std::errc() || rest != end || !std::isfinite(value)) {
+    throw std::invalid_argument("speeds '" + specification + "': '" + text +
+                                "' is not a finite number");
+  }
+  return value;
+}
+
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator)) parts.push_back(part);
+  return parts;
+}
+
+}  // namespace
+
+std::vector<double> ParseSpeedSweep(const std::string& specification) {
+  std::vector<double> speeds;
+  const bool log = specification.rfind("log:", 0) == 0;
+  const bool lin = specification.rfind("lin:", 0) == 0;
+  if (log || lin) {
+    const auto parts = Split(specification.substr(4), ':');
+    if (parts.size() != 3) {
+      throw std::invalid_argument("speeds '" + specification +
+                                  "' must be of the form log:MIN:MAX:N or lin:MIN:MAX:N");
+    }
+    const double low = ParseSpeed(parts[0], specification);
+    const double high = ParseSpeed(parts[1], specification);
+    const double count = ParseSpeed(parts[2], specification);
+    if (!(low > 0.0 && high > low && count >= 2 && count == std::floor(count) &&
+          count <= 1e6)) {
+      throw std::invalid_argument("speeds '" + specification +
+                                  "' needs 0 < MIN < MAX and a whole N in [2, 1e6]");
+    }
+    const int n = static_cast<int>(count);
+    for (int i = 0; i < n; ++i) {
+      const double fraction = static_cast<double>(i) / (n - 1);
+      const double magnitude = log ? low * std::pow(high / low, fraction)
+                                   : low + (high - low) * fraction;
+      speeds.push_back(magnitude);
+      speeds.push_back(-magnitude);
+    }
+  } else {
+    for (const auto& part : Split(specification, ',')) {
+      const double speed = ParseSpeed(part, specification);
+      if (speed == 0.0) {
+        throw std::invalid_argument("speeds '" + specification +
+                                    "': zero speed has no steady friction; leave it out");
+      }
+      speeds.push_back(speed);
+    }
+    if (speeds.empty()) throw std::invalid_argument("speeds: the list is empty");
+  }
+  std::sort(speeds.begin(), speeds.end());
+  return speeds;
+}
+
+Measurements GenerateStribeckSweep(const StribeckParameters& params,
+                                   const std::vector<double>& speeds, double noise_sd,
+                                   std::uint64_t seed) {
+  if (!(noise_sd >= 0.0 && std::isfinite(noise_sd))) {
+    std::ostringstream message;
+    message << "noise standard deviation must be finite and >= 0, while " << noise_sd
+            << " was given";
+    throw std::invalid_argument(message.str());
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Measurements data;
+  data.source = "synthetic";
+  for (double speed : speeds) {
+    data.speed.push_back(speed);
+    data.torque.push_back(StribeckTorque(params.data(), speed) + noise_sd * noise(rng));
+    data.line.push_back(0);
+  }
+  return data;
+}
+
+}  // namespace frictune

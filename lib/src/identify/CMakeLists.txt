@@ -1,0 +1,1 @@
+target_sources(frictune PRIVATE objective.cc bounds.cc identifier.cc genetic_identifier.cc)

@@ -1,0 +1,62 @@
+#include "frictune/identify/identifier.h"
+
+#include <set>
+
+#include "frictune/data/csv_reader.h"
+#include "frictune/identify/objective.h"
+
+namespace frictune {
+namespace {
+
+constexpr std::size_t kParametersPerBranch = 4;
+
+// Distinct speeds of one sign; repeated runs at one speed add no information on shape.
+std::size_t DistinctSpeeds(const Measurements& data, double sign) {
+  std::set<double> speeds;
+  for (double v : data.speed) {
+    if (v * sign > 0.0) speeds.insert(v);
+  }
+  return speeds.size();
+}
+
+void CheckBranch(const Measurements& data, double sign, const char* branch, const char* names,
+                 std::vector<std::string>* warnings) {
+  const std::size_t speeds = DistinctSpeeds(data, sign);
+  if (speeds == 0) {
+    if (warnings) {
+      warnings->push_back(data.source + ": no rows with " + branch + " speed, so " + names +
+                          " are unidentifiable and not reported");
+    }
+    return;
+  }
+  if (speeds < kParametersPerBranch) {
+    throw DataError(data.source + ": only " + std::to_string(speeds) + " distinct " + branch +
+                    " speed(s), too few for the 4 parameters " + names + " (at least " +
+                    std::to_string(kParametersPerBranch) + " are needed)");
+  }
+}
+
+}  // namespace
+
+BranchCoverage CheckIdentifiable(const Measurements& data, std::vector<std::string>* warnings) {
+  BranchCoverage coverage;
+  coverage.positive = data.CountPositive() > 0;
+  coverage.negative = data.CountNegative() > 0;
+  CheckBranch(data, 1.0, "positive", "Fc_pos, Fs_pos, vs_pos, sigma_pos",
+              warnings);
+  CheckBranch(data, -1.0, "negative", "Fc_neg, Fs_neg, vs_neg, sigma_neg",
+              warnings);
+  return coverage;
+}
+
+void ScoreFit(const Measurements& data, Fit* fit) {
+  const StribeckObjective objective(data);
+  fit->cost = objective.Cost(fit->params.data());
+  fit->rms = objective.Rms(fit->params.data());
+  fit->samples = data.size();
+  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+    fit->identified[i] = i < 4 ? objective.HasPositive() : objective.HasNegative();
+  }
+}
+
+}  // namespace frictune

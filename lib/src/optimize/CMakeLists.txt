@@ -1,0 +1,1 @@
+target_sources(frictune PRIVATE box_problem.cc genetic_algorithm.cc)

@@ -1,0 +1,150 @@
+// End-to-end tests of the frictune command: exit codes, messages and output files.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "test_paths.h"
+
+namespace frictune {
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult Frictune(const std::string& arguments) {
+  const std::string command = std::string(FRICTUNE_CLI) + " " + arguments + " 2>&1";
+  CommandResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() /
+              ("frictune_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+
+  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+    return Path(name);
+  }
+
+  std::filesystem::path folder_;
+};
+
+TEST_F(Cli, GenerateThenIdentifyRecoversTheParametersAndWritesJson) {
+  const CommandResult generate = Frictune("generate --preset paper-table2 --noise 0 --speeds log:0.02:5:40 -o " +
+                                Path("sweep.csv"));
+  ASSERT_EQ(generate.exit_code, 0) << generate.output;
+  const CommandResult identify = Frictune("identify " + Path("sweep.csv") +
+                                " --generations 3000 --seed 2 --json " + Path("fit.json"));
+  ASSERT_EQ(identify.exit_code, 0) << identify.output;
+  EXPECT_NE(identify.output.find("Fc_pos"), std::string::npos);
+  EXPECT_NE(identify.output.find("RMS residual"), std::string::npos);
+  std::ifstream file(Path("fit.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  for (const char* key : {"method", "params", "cost", "rms", "evaluations", "seconds"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json.at("method"), "ga");
+  EXPECT_EQ(json.at("evaluations").get<long>(), 300L * 3000L);
+  EXPECT_NEAR(json.at("params").at("vs_neg").get<double>(), 1.2681, 0.02 * 1.2681);
+  EXPECT_LT(json.at("rms").get<double>(), 1e-2);
+}
+
+TEST_F(Cli, GenerateWritesCurrentThroughTheDrive) {
+  const CommandResult run = Frictune("generate --speeds 1,2 --column current -o " + Path("c.csv"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream file(Path("c.csv"));
+  std::stringstream text;
+  text << file.rdbuf();
+  EXPECT_NE(text.str().find("speed,current\n"), std::string::npos);
+}
+
+TEST_F(Cli, BadDataExitsOneWithFileLineAndColumn) {
+  const std::string csv = Write("run3.csv", "speed,torque\n1,2\n2,abc\n");
+  const CommandResult run = Frictune("identify " + csv);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.output, "error: " + csv + ":3:2: 'abc' is not a number\n");
+}
+
+TEST_F(Cli, MissingFileExitsOne) {
+  const CommandResult run = Frictune("identify " + Path("absent.csv"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("cannot open file"), std::string::npos);
+}
+
+TEST_F(Cli, OneDirectionOnlyWarnsAndReportsTheOtherBranchUnidentified) {
+  std::string text = "speed,torque\n";
+  for (double v : {0.1, 0.3, 0.6, 1.0, 2.0, 4.0}) text += std::to_string(v) + "," + std::to_string(1.0 + 0.2 * v) + "\n";
+  const CommandResult run = Frictune("identify " + Write("forward.csv", text) + " --generations 200 --json " +
+                           Path("f.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: "), std::string::npos);
+  EXPECT_NE(run.output.find("(no data)"), std::string::npos);
+  std::ifstream file(Path("f.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_TRUE(json.at("params").at("Fc_neg").is_null());
+  EXPECT_TRUE(json.at("params").at("Fc_pos").is_number());
+}
+
+TEST_F(Cli, ZeroSpeedRowsAreDroppedWithAWarning) {
+  const CommandResult run = Frictune("identify " + Write("z.csv", "speed,torque\n0,1\n1,1\n2,1.1\n3,1.2\n4,1.3\n") +
+                           " --generations 50");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("dropped 1 row(s) with zero speed"), std::string::npos);
+}
+
+TEST_F(Cli, TooFewRowsExitsOne) {
+  const CommandResult run = Frictune("identify " + Write("few.csv", "speed,torque\n1,1\n2,1.1\n"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("too few for the 4 parameters"), std::string::npos);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(Frictune("").exit_code, 2);
+  EXPECT_EQ(Frictune("identify").exit_code, 2);
+  EXPECT_EQ(Frictune("identify x.csv --population 1").exit_code, 2);
+  EXPECT_EQ(Frictune("identify x.csv --frobnicate").exit_code, 2);
+  EXPECT_EQ(Frictune("nonsense").exit_code, 2);
+}
+
+TEST_F(Cli, BadBoundExitsOneNamingIt) {
+  const CommandResult run = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=0:1");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("vs_pos"), std::string::npos);
+}
+
+TEST_F(Cli, HelpTeachesAndExitsZero) {
+  const CommandResult run = Frictune("identify --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--population"), std::string::npos);
+  EXPECT_NE(run.output.find("Example"), std::string::npos);
+}
+
+TEST_F(Cli, JsonIsNotWrittenWhenTheRunFails) {
+  const CommandResult run = Frictune("identify " + Write("bad.csv", "speed\n1\n") + " --json " + Path("out.json"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(Path("out.json")));
+}
+
+}  // namespace
+}  // namespace frictune

@@ -1,0 +1,170 @@
+#include "frictune/data/csv_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+
+namespace frictune {
+namespace {
+
+Measurements Parse(const std::string& text, std::vector<std::string>* warnings = nullptr) {
+  return ParseMeasurementsCsv(text, "run3.csv", Drive{}, warnings);
+}
+
+// The message of the DataError that parsing `text` throws.
+std::string ErrorOf(const std::string& text) {
+  try {
+    Parse(text);
+  } catch (const DataError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(CsvReader, ReadsTorqueAndKeepsOtherColumnsAsSignals) {
+  std::vector<std::string> warnings;
+  const Measurements data =
+      Parse("# a comment\n\nspeed,torque,temperature,humidity\n1.5,2.0,30,0.4\n-2,-3,31,0.5\n",
+            &warnings);
+  ASSERT_EQ(data.size(), 2u);
+  EXPECT_DOUBLE_EQ(data.speed[1], -2.0);
+  EXPECT_DOUBLE_EQ(data.torque[1], -3.0);
+  EXPECT_EQ(data.line[0], 4);
+  EXPECT_DOUBLE_EQ(data.signals.at("temperature")[1], 31.0);
+  EXPECT_DOUBLE_EQ(data.signals.at("humidity")[0], 0.4);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(CsvReader, ConvertsCurrentThroughTheDrive) {
+  // Paper defaults: 630 * 0.9 * 0.035 = 19.845 N*m per ampere.
+  const Measurements data = Parse("speed,current\n1,0.5\n");
+  EXPECT_NEAR(data.torque[0], 0.5 * 19.845, 1e-12);
+  Drive drive;
+  drive.gear_ratio = 100.0;
+  drive.efficiency = 0.5;
+  drive.torque_constant = 0.1;
+  const Measurements custom = ParseMeasurementsCsv("speed,current\n1,2\n", "x.csv", drive, nullptr);
+  EXPECT_NEAR(custom.torque[0], 10.0, 1e-12);
+}
+
+TEST(CsvReader, PrefersTorqueWhenBothArePresentAndSaysSo) {
+  std::vector<std::string> warnings;
+  const Measurements data = Parse("speed,current,torque\n1,100,2\n", &warnings);
+  EXPECT_DOUBLE_EQ(data.torque[0], 2.0);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("using 'torque'"), std::string::npos);
+}
+
+TEST(CsvReader, DropsZeroSpeedRowsWithAWarningNamingTheLines) {
+  std::vector<std::string> warnings;
+  const Measurements data = Parse("speed,torque\n0,1\n1,2\n0.0,3\n", &warnings);
+  EXPECT_EQ(data.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("dropped 2 row(s) with zero speed"), std::string::npos);
+  EXPECT_NE(warnings[0].find("line 2, 4"), std::string::npos);
+}
+
+TEST(CsvReader, AcceptsWindowsLineEndingsSpacesAndPlusSigns) {
+  const Measurements data = Parse("speed , torque\r\n +1.0 , 2e-3\r\n");
+  EXPECT_DOUBLE_EQ(data.speed[0], 1.0);
+  EXPECT_DOUBLE_EQ(data.torque[0], 2e-3);
+}
+
+TEST(CsvReader, RejectsANonNumericCellWithLineAndColumn) {
+  EXPECT_EQ(ErrorOf("speed,torque\n1,2\n3,abc\n"), "run3.csv:3:2: 'abc' is not a number");
+  EXPECT_EQ(ErrorOf("speed,torque\n1,2x\n"), "run3.csv:2:2: '2x' is not a number");
+}
+
+TEST(CsvReader, RejectsNanAndInfinity) {
+  EXPECT_EQ(ErrorOf("speed,torque\nnan,2\n"), "run3.csv:2:1: 'nan' is not a finite number");
+  EXPECT_EQ(ErrorOf("speed,torque\n1,inf\n"), "run3.csv:2:2: 'inf' is not a finite number");
+  EXPECT_EQ(ErrorOf("speed,torque\n1,1e999\n"),
+            "run3.csv:2:2: '1e999' is out of the range of a double");
+}
+
+TEST(CsvReader, RejectsAnEmptyCell) {
+  EXPECT_EQ(ErrorOf("speed,torque\n1,\n"), "run3.csv:2:2: empty cell in column 'torque'");
+}
+
+TEST(CsvReader, RejectsARaggedRow) {
+  EXPECT_EQ(ErrorOf("speed,torque\n1,2\n3,4,5\n"), "run3.csv:3: row has 3 cells, the header has 2");
+  EXPECT_EQ(ErrorOf("speed,torque\n1\n"), "run3.csv:2: row has 1 cells, the header has 2");
+}
+
+TEST(CsvReader, RejectsAnEmptyFileAndAFileOfComments) {
+  EXPECT_EQ(ErrorOf(""), "run3.csv: file is empty");
+  EXPECT_EQ(ErrorOf("# only\n# comments\n\n"),
+            "run3.csv: no header line (the file holds only comments)");
+}
+
+TEST(CsvReader, RejectsAFileWithoutHeader) {
+  EXPECT_EQ(ErrorOf("1.0,2.0\n3,4\n"),
+            "run3.csv:1:1: expected a header line naming the columns, found the number '1.0'");
+}
+
+TEST(CsvReader, RejectsAHeaderWithoutRows) {
+  EXPECT_EQ(ErrorOf("speed,torque\n"), "run3.csv:1: header but no data rows");
+}
+
+TEST(CsvReader, RejectsMissingRequiredColumns) {
+  EXPECT_EQ(ErrorOf("velocity,torque\n1,2\n"),
+            "run3.csv:1: missing required column 'speed' (the header has: velocity, torque)");
+  EXPECT_EQ(ErrorOf("speed,temperature\n1,2\n"),
+            "run3.csv:1: missing required column: one of 'torque' or 'current' (the header "
+            "has: speed, temperature)");
+}
+
+TEST(CsvReader, RejectsADuplicateColumn) {
+  EXPECT_EQ(ErrorOf("speed,torque,speed\n1,2,3\n"),
+            "run3.csv:1:3: duplicate column 'speed' (also column 1)");
+}
+
+TEST(CsvReader, RejectsAFileWhoseRowsAllHaveZeroSpeed) {
+  EXPECT_EQ(ErrorOf("speed,torque\n0,1\n"), "run3.csv: no rows with non-zero speed");
+}
+
+TEST(CsvReader, RejectsAMissingFile) {
+  try {
+    ReadMeasurementsCsv("/nonexistent/run.csv", Drive{}, nullptr);
+    FAIL() << "no error";
+  } catch (const DataError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "/nonexistent/run.csv: cannot open file (No such file or directory)");
+  }
+}
+
+TEST(CsvReader, RejectsAnInvalidDrive) {
+  Drive drive;
+  drive.efficiency = 1.5;
+  EXPECT_THROW(ParseMeasurementsCsv("speed,current\n1,1\n", "x.csv", drive, nullptr),
+               std::invalid_argument);
+}
+
+TEST(CsvReader, ReadsTheMeasuredSweeps) {
+  for (const char* name : {"rvimlab_tro2021_drive1_steady_state.csv",
+                           "rvimlab_tro2021_drive2_steady_state.csv",
+                           "rvimlab_tro2021_drive3_steady_state.csv"}) {
+    const Measurements data =
+        ReadMeasurementsCsv(testing::SourcePath(std::string("data/measured/") + name), Drive{},
+                            nullptr);
+    EXPECT_GE(data.size(), 30u) << name;
+    EXPECT_GT(data.CountPositive(), 10u) << name;
+    EXPECT_GT(data.CountNegative(), 10u) << name;
+    EXPECT_LT(data.MaxAbsTorque(), 0.01) << name;  // motor side, a few mN*m
+  }
+}
+
+TEST(CsvReader, FormatRoundTripsExactly) {
+  Measurements data;
+  data.speed = {-0.1, 0.3};
+  data.torque = {-1.0 / 3.0, 2.0 / 7.0};
+  data.signals["temperature"] = {20.5, 21.25};
+  const std::string text = FormatMeasurementsCsv(data, {"made by a test"});
+  const Measurements back = Parse(text);
+  EXPECT_EQ(back.speed, data.speed);
+  EXPECT_EQ(back.torque, data.torque);
+  EXPECT_EQ(back.signals.at("temperature"), data.signals.at("temperature"));
+}
+
+}  // namespace
+}  // namespace frictune

@@ -1,0 +1,1 @@
+target_sources(frictune_tests PRIVATE stribeck_test.cc)

@@ -1,0 +1,1 @@
+target_sources(frictune_tests PRIVATE genetic_algorithm_test.cc)

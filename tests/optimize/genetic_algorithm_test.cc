@@ -1,0 +1,134 @@
+#include "frictune/optimize/genetic_algorithm.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace frictune {
+namespace {
+
+// A shifted sphere in [-5, 5]^3 with its minimum 0 at (1, -2, 0.5).
+BoxProblem ShiftedSphere() {
+  BoxProblem problem;
+  problem.lower = {-5, -5, -5};
+  problem.upper = {5, 5, 5};
+  problem.cost = [](const double* x) {
+    return std::pow(x[0] - 1.0, 2) + std::pow(x[1] + 2.0, 2) + std::pow(x[2] - 0.5, 2);
+  };
+  return problem;
+}
+
+GeneticAlgorithm::Options SmallRun() {
+  GeneticAlgorithm::Options options;
+  options.population = 60;
+  options.generations = 400;
+  options.seed = 42;
+  return options;
+}
+
+TEST(GeneticAlgorithm, FindsTheMinimumOfASphere) {
+  const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(ShiftedSphere());
+  EXPECT_NEAR(result.x[0], 1.0, 1e-3);
+  EXPECT_NEAR(result.x[1], -2.0, 1e-3);
+  EXPECT_NEAR(result.x[2], 0.5, 1e-3);
+  EXPECT_EQ(result.evaluations, 60 * 400);
+  EXPECT_EQ(result.iterations, 400);
+  EXPECT_EQ(result.best_cost_history.size(), 400u);
+  EXPECT_EQ(result.termination, "generation limit reached");
+}
+
+TEST(GeneticAlgorithm, BestCostNeverGetsWorse) {
+  const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(ShiftedSphere());
+  for (std::size_t t = 1; t < result.best_cost_history.size(); ++t) {
+    EXPECT_LE(result.best_cost_history[t], result.best_cost_history[t - 1]);
+  }
+  EXPECT_EQ(result.best_cost_history.back(), result.cost);
+}
+
+TEST(GeneticAlgorithm, StaysInsideTheBox) {
+  BoxProblem problem;
+  problem.lower = {2.0, -1.0};
+  problem.upper = {3.0, 1.0};
+  // Unconstrained minimum (0, 5) is outside; the box optimum is (2, 1).
+  problem.cost = [](const double* x) {
+    if (x[0] < 2.0 || x[0] > 3.0 || x[1] < -1.0 || x[1] > 1.0) return 1e300;
+    return x[0] * x[0] + std::pow(x[1] - 5.0, 2);
+  };
+  const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(problem);
+  EXPECT_LT(result.cost, 1e300);
+  EXPECT_NEAR(result.x[0], 2.0, 1e-3);
+  EXPECT_NEAR(result.x[1], 1.0, 1e-3);
+}
+
+TEST(GeneticAlgorithm, SameSeedSameResultWhateverTheThreadCount) {
+  GeneticAlgorithm::Options options = SmallRun();
+  options.threads = 1;
+  const MinimizeResult one = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  options.threads = 2;
+  const MinimizeResult two = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  options.threads = 7;
+  const MinimizeResult seven = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  EXPECT_EQ(one.x, two.x);
+  EXPECT_EQ(one.x, seven.x);
+  EXPECT_EQ(one.best_cost_history, two.best_cost_history);
+  EXPECT_EQ(one.best_cost_history, seven.best_cost_history);
+  options.seed = 43;
+  EXPECT_NE(GeneticAlgorithm(options).Minimize(ShiftedSphere()).x, one.x);
+}
+
+TEST(GeneticAlgorithm, TreatsNonFiniteCostsAsWorst) {
+  BoxProblem problem = ShiftedSphere();
+  const auto sphere = problem.cost;
+  problem.cost = [sphere](const double* x) { return x[0] < 0.0 ? NAN : sphere(x); };
+  const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(problem);
+  EXPECT_NEAR(result.cost, 0.0, 1e-5);
+}
+
+TEST(GeneticAlgorithm, StallStopEndsARunThatNoLongerImproves) {
+  BoxProblem flat = ShiftedSphere();
+  flat.cost = [](const double*) { return 1.0; };
+  GeneticAlgorithm::Options options = SmallRun();
+  options.stall_generations = 25;
+  const MinimizeResult result = GeneticAlgorithm(options).Minimize(flat);
+  EXPECT_EQ(result.iterations, 26);
+  EXPECT_NE(result.termination.find("stalled"), std::string::npos);
+}
+
+TEST(GeneticAlgorithm, ReportsProgress) {
+  GeneticAlgorithm::Options options = SmallRun();
+  options.progress_interval = 100;
+  std::vector<int> seen;
+  options.progress = [&seen](int generation, double) { seen.push_back(generation); };
+  GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  EXPECT_EQ(seen, (std::vector<int>{100, 200, 300, 400}));
+}
+
+TEST(GeneticAlgorithm, RejectsBadSettingsNamingTheValue) {
+  GeneticAlgorithm::Options options;
+  options.crossover_probability = 1.3;
+  try {
+    GeneticAlgorithm{options};
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "crossover probability must be in [0, 1], while a value of 1.3 was given");
+  }
+  options = {};
+  options.population = 1;
+  EXPECT_THROW(GeneticAlgorithm{options}, std::invalid_argument);
+  options = {};
+  options.generations = 0;
+  EXPECT_THROW(GeneticAlgorithm{options}, std::invalid_argument);
+}
+
+TEST(GeneticAlgorithm, RejectsABadProblem) {
+  BoxProblem problem = ShiftedSphere();
+  problem.upper[1] = -6.0;
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  problem = ShiftedSphere();
+  problem.cost = nullptr;
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace frictune
