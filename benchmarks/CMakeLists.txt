@@ -7,5 +7,14 @@ function(frictune_add_benchmark name)
   target_compile_definitions(${name} PRIVATE FRICTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
 
+frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
+
+# pagmo2's sga on the same problem, timed in the same run; optional (Debian libpagmo-dev).
+find_package(pagmo QUIET)
+if(pagmo_FOUND)
+  target_compile_definitions(genetic_identify_benchmark PRIVATE FRICTUNE_HAVE_PAGMO=1)
+  target_link_libraries(genetic_identify_benchmark PRIVATE Pagmo::pagmo)
+else()
+  message(STATUS "pagmo2 not found: genetic_identify_benchmark runs without the pagmo comparison")
+endif()

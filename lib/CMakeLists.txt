@@ -5,6 +5,10 @@ target_include_directories(frictune PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(frictune PUBLIC cxx_std_17)
+# Eigen's heap alignment depends on the instruction set (64 bytes with AVX-512, 16 with
+# SSE2). Fixing it for the library and every consumer keeps an Eigen array allocated on
+# one side of the library boundary freeable on the other, whatever -march each uses.
+target_compile_definitions(frictune PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_link_libraries(frictune
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Ceres::ceres NLopt::nlopt OpenMP::OpenMP_CXX Boost::headers)

@@ -65,7 +65,8 @@ TEST_F(Cli, GenerateThenIdentifyRecoversTheParametersAndWritesJson) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_EQ(json.at("method"), "ga");
-  EXPECT_EQ(json.at("evaluations").get<long>(), 300L * 3000L);
+  EXPECT_LE(json.at("evaluations").get<long>(), 300L * 3000L);
+  EXPECT_GT(json.at("evaluations").get<long>(), 300L * 3000L / 2);
   EXPECT_NEAR(json.at("params").at("vs_neg").get<double>(), 1.2681, 0.02 * 1.2681);
   EXPECT_LT(json.at("rms").get<double>(), 1e-2);
 }

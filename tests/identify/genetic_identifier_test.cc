@@ -30,7 +30,7 @@ TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const Fit fit = IdentifyWithGa(data, seed);
-    EXPECT_EQ(fit.evaluations, 3000000);
+    EXPECT_LE(fit.evaluations, 3000000);  // M T at most: unchanged children are not re-evaluated
     if (fit.cost <= 1.01 * truth_cost) ++successes;
   }
   EXPECT_GE(successes, 9);

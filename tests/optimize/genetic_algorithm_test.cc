@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 namespace frictune {
@@ -31,10 +32,26 @@ TEST(GeneticAlgorithm, FindsTheMinimumOfASphere) {
   EXPECT_NEAR(result.x[0], 1.0, 1e-3);
   EXPECT_NEAR(result.x[1], -2.0, 1e-3);
   EXPECT_NEAR(result.x[2], 0.5, 1e-3);
-  EXPECT_EQ(result.evaluations, 60 * 400);
   EXPECT_EQ(result.iterations, 400);
   EXPECT_EQ(result.best_cost_history.size(), 400u);
   EXPECT_EQ(result.termination, "generation limit reached");
+}
+
+TEST(GeneticAlgorithm, CountsTheCostCallsItMakesAndSkipsUnchangedChildren) {
+  BoxProblem problem = ShiftedSphere();
+  const auto sphere = problem.cost;
+  std::atomic<std::int64_t> calls{0};
+  problem.cost = [&calls, sphere](const double* x) {
+    ++calls;
+    return sphere(x);
+  };
+  GeneticAlgorithm::Options options = SmallRun();
+  options.threads = 2;
+  const MinimizeResult result = GeneticAlgorithm(options).Minimize(problem);
+  EXPECT_EQ(result.evaluations, calls.load());
+  // Every elite at least is carried over unevaluated after the first generation.
+  EXPECT_LE(result.evaluations, 60 * 400 - options.islands * 399);
+  EXPECT_GT(result.evaluations, 60 * 400 / 2);
 }
 
 TEST(GeneticAlgorithm, BestCostNeverGetsWorse) {

@@ -12,24 +12,19 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
   BoxProblem box;
   box.lower.assign(problem.bounds.lower.values.begin(), problem.bounds.lower.values.end());
   box.upper.assign(problem.bounds.upper.values.begin(), problem.bounds.upper.values.end());
-  for (int i : {2, 6}) {
+  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
     box.lower[i] = std::log(box.lower[i]);
     box.upper[i] = std::log(box.upper[i]);
   }
-  box.cost = [&objective](const double* x) {
-    double p[8];
-    std::copy(x, x + 8, p);
-    p[2] = std::exp(p[2]);
-    p[6] = std::exp(p[6]);
-    return objective.Cost(p);
-  };
+  box.cost = [&objective](const double* z) { return objective.CostWithLogStribeckSpeeds(z); };
 
   const MinimizeResult result = algorithm_.Minimize(box);
   Fit fit;
   fit.method = Name();
   std::copy(result.x.begin(), result.x.end(), fit.params.values.begin());
-  fit.params[2] = std::exp(fit.params[2]);
-  fit.params[6] = std::exp(fit.params[6]);
+  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
+    fit.params[i] = std::exp(fit.params[i]);
+  }
   fit.bounds = problem.bounds;
   fit.evaluations = result.evaluations;
   fit.iterations = result.iterations;

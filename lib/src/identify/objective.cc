@@ -1,42 +1,36 @@
 #include "frictune/identify/objective.h"
 
 #include <cmath>
-#include <vector>
 
 namespace frictune {
-namespace {
 
-// 1/2 sum (tau - Fc - (Fs - Fc) exp(-(v/vs)^2) - sigma v)^2 over one branch, with speed
-// and torque given as magnitudes in the branch's direction.
-double BranchCost(const Eigen::ArrayXd& speed, const Eigen::ArrayXd& torque,
-                  const Eigen::ArrayXd& weight, const double* p) {
-  if (speed.size() == 0) return 0.0;
-  const double inverse_vs = 1.0 / p[2];
-  // One fused expression: Eigen evaluates it lazily, without a temporary array.
+void StribeckObjective::Branch::Fill(const std::vector<double>& speeds,
+                                     const std::vector<double>& torques) {
+  // Padded with zero-weight rows to whole SIMD packets, so Eigen never falls back to the
+  // scalar exp for a remainder.
+  constexpr Eigen::Index kPacket = Eigen::internal::packet_traits<double>::size;
+  rows = static_cast<Eigen::Index>(speeds.size());
+  const Eigen::Index padded = (rows + kPacket - 1) / kPacket * kPacket;
+  speed.setOnes(padded);
+  torque.setZero(padded);
+  weight.setZero(padded);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    speed[i] = speeds[i];
+    torque[i] = torques[i];
+    weight[i] = 1.0;
+  }
+  speed_squared = speed.square();
+}
+
+double StribeckObjective::Branch::Cost(const double* p, double inverse_vs_squared) const {
+  if (rows == 0) return 0.0;
+  // eq. (28) in the branch's direction, squared and summed as in eq. (29). One fused
+  // expression: Eigen evaluates it lazily, without a temporary array.
   return 0.5 * (weight * (torque - p[0] - p[3] * speed -
-                          (p[1] - p[0]) * (-(speed * inverse_vs).square()).exp())
+                          (p[1] - p[0]) * (-inverse_vs_squared * speed_squared).exp())
                              .square())
                    .sum();
 }
-
-// Fills one branch's arrays, padded with zero-weight rows to a whole number of SIMD
-// packets: Eigen then never falls back to the scalar exp for a remainder.
-void FillBranch(const std::vector<double>& speed, const std::vector<double>& torque,
-                Eigen::ArrayXd* speed_out, Eigen::ArrayXd* torque_out, Eigen::ArrayXd* weight) {
-  constexpr int kPacket = Eigen::internal::packet_traits<double>::size;
-  const Eigen::Index n = static_cast<Eigen::Index>(speed.size());
-  const Eigen::Index padded = n == 0 ? 0 : (n + kPacket - 1) / kPacket * kPacket;
-  speed_out->setOnes(padded);
-  torque_out->setZero(padded);
-  weight->setZero(padded);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    (*speed_out)[i] = speed[i];
-    (*torque_out)[i] = torque[i];
-    (*weight)[i] = 1.0;
-  }
-}
-
-}  // namespace
 
 StribeckObjective::StribeckObjective(const Measurements& data)
     : speed_(data.speed), torque_(data.torque) {
@@ -50,15 +44,16 @@ StribeckObjective::StribeckObjective(const Measurements& data)
       tn.push_back(-data.torque[i]);
     }
   }
-  FillBranch(vp, tp, &speed_pos_, &torque_pos_, &weight_pos_);
-  FillBranch(vn, tn, &speed_neg_, &torque_neg_, &weight_neg_);
-  rows_pos_ = vp.size();
-  rows_neg_ = vn.size();
+  positive_.Fill(vp, tp);
+  negative_.Fill(vn, tn);
 }
 
 double StribeckObjective::Cost(const double* x) const {
-  return BranchCost(speed_pos_, torque_pos_, weight_pos_, x) +
-         BranchCost(speed_neg_, torque_neg_, weight_neg_, x + 4);
+  return positive_.Cost(x, 1.0 / (x[2] * x[2])) + negative_.Cost(x + 4, 1.0 / (x[6] * x[6]));
+}
+
+double StribeckObjective::CostWithLogStribeckSpeeds(const double* z) const {
+  return positive_.Cost(z, std::exp(-2.0 * z[2])) + negative_.Cost(z + 4, std::exp(-2.0 * z[6]));
 }
 
 Eigen::VectorXd StribeckObjective::Residuals(const double* x) const {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -57,8 +58,8 @@ void SelectParents(const double* costs, int size, int count, std::mt19937_64& rn
   std::shuffle(parents->begin(), parents->end(), rng);
 }
 
-// Mutation steps span six decades below the variable's range: exp(-6 ln 10 u).
-constexpr double kLogStepDecades = -6.0 * 2.302585092994045684;
+// Mutation step scales relative to a variable's range: eight decades.
+constexpr double kStepScales[8] = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
 
 int BestOf(const std::vector<double>& costs, int begin, int end) {
   return static_cast<int>(std::min_element(costs.begin() + begin, costs.begin() + end) -
@@ -88,8 +89,8 @@ GeneticAlgorithm::GeneticAlgorithm(Options options) : options_(std::move(options
 }
 
 void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int size,
-                             const double* parents_pool, double* children, double p_m,
-                             Workspace* work) const {
+                             const double* parents_pool, double* children, double* child_costs,
+                             double p_m, Workspace* work) const {
   const int d = problem.Dimension();
   std::mt19937_64& rng = work->rng;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -97,31 +98,43 @@ void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int
   // Elitism: the island's best individual survives unchanged in its first slot.
   const int elite = static_cast<int>(std::min_element(costs, costs + size) - costs);
   std::copy_n(parents_pool + static_cast<std::size_t>(elite) * d, d, children);
+  child_costs[0] = costs[elite];
   SelectParents(costs, size, size - 1, rng, &work->cumulative, &work->parents);
   for (int k = 0; k < size - 1; ++k) {
     std::copy_n(parents_pool + static_cast<std::size_t>(work->parents[k]) * d, d,
                 children + static_cast<std::size_t>(k + 1) * d);
+    child_costs[k + 1] = costs[work->parents[k]];
   }
+  // A child that crossover and mutation leave identical to its parent keeps the
+  // parent's cost; the others are marked NaN, to be evaluated.
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
   // Uniform crossover of consecutive pairs: each gene swapped with probability 1/2.
   for (int k = 1; k + 1 < size; k += 2) {
     if (unit(rng) >= options_.crossover_probability) continue;
     double* a = children + static_cast<std::size_t>(k) * d;
     double* b = a + d;
     std::uint64_t bits = 0;
+    std::uint64_t changed = 0;
     for (int j = 0; j < d; ++j, bits >>= 1) {
       if (j % 64 == 0) bits = rng();
-      // Branch-free swap: the coin is unpredictable, a branch on it would stall.
-      const bool swap = bits & 1u;
-      const double x = a[j];
-      const double y = b[j];
-      a[j] = swap ? y : x;
-      b[j] = swap ? x : y;
+      // Swap by masked XOR of the bit patterns: the coin is unpredictable, and a branch
+      // on it would stall the pipeline at every other gene.
+      const std::uint64_t mask = 0 - (bits & 1u);
+      std::uint64_t x, y;
+      std::memcpy(&x, &a[j], sizeof x);
+      std::memcpy(&y, &b[j], sizeof y);
+      const std::uint64_t difference = (x ^ y) & mask;
+      x ^= difference;
+      y ^= difference;
+      changed |= difference;
+      std::memcpy(&a[j], &x, sizeof x);
+      std::memcpy(&b[j], &y, sizeof y);
     }
+    if (changed != 0) child_costs[k] = child_costs[k + 1] = unknown;
   }
   // Mutation with probability p_m per gene. The genes to mutate are found by geometric
   // skips, one random draw per mutation rather than one per gene.
   if (p_m <= 0.0) return;
-  std::normal_distribution<double> normal(0.0, 1.0);
   const std::int64_t genes = static_cast<std::int64_t>(size - 1) * d;
   const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
   for (std::int64_t g = -1;;) {
@@ -132,8 +145,13 @@ void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int
     const double upper = problem.upper[j];
     const double range = upper - lower;
     double& gene = children[d + g];
-    // A step of log-uniform scale in [1e-6, 1] x range: explores and refines alike.
-    double value = gene + range * std::exp(kLogStepDecades * unit(rng)) * normal(rng);
+    child_costs[1 + g / d] = unknown;
+    // A uniform step in (-1, 1) x range x 10^-k with k uniform in {0, ..., 7}: the same
+    // operator explores early and refines the elite late. One 64-bit draw gives k (top
+    // three bits) and the step (53 low bits).
+    const std::uint64_t draw = rng();
+    const double step = static_cast<double>(draw & ((1ull << 53) - 1)) * 0x1p-52 - 1.0;
+    double value = gene + range * kStepScales[draw >> 61] * step;
     if (value < lower) value = 2.0 * lower - value;
     if (value > upper) value = 2.0 * upper - value;
     if (value < lower || value > upper) value = lower + unit(rng) * range;
@@ -165,7 +183,9 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
           problem.lower[j] + unit(work.rng) * (problem.upper[j] - problem.lower[j]);
     }
   }
-  std::vector<double> costs(m);
+  // Cost of each individual; NaN until evaluated.
+  std::vector<double> costs(m, std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> offspring_costs(m);
   std::vector<double> migrants(static_cast<std::size_t>(islands) * d);
   std::vector<double> migrant_costs(islands);
 
@@ -176,12 +196,15 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   result.best_cost_history.reserve(generations);
 
   for (int t = 0; t < generations; ++t) {
-#pragma omp parallel for num_threads(threads) schedule(static)
+    std::int64_t evaluated = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : evaluated)
     for (int i = 0; i < m; ++i) {
+      if (!std::isnan(costs[i])) continue;
       const double cost = problem.cost(individual(population, i));
       costs[i] = std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
+      ++evaluated;
     }
-    result.evaluations += m;
+    result.evaluations += evaluated;
     result.iterations = t + 1;
 
     const int best = BestOf(costs, 0, m);
@@ -236,9 +259,10 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     for (int k = 0; k < islands; ++k) {
       const int begin = island_begin(k);
       Breed(problem, &costs[begin], island_begin(k + 1) - begin, individual(population, begin),
-            individual(offspring, begin), p_m, &work);
+            individual(offspring, begin), &offspring_costs[begin], p_m, &work);
     }
     population.swap(offspring);
+    costs.swap(offspring_costs);
   }
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -22,22 +22,32 @@ class StribeckObjective {
 
   // J_e of eq. (29) at parameters x (eight values, eq. (27) order).
   double Cost(const double* x) const;
+  // The same J_e with z[2] = ln vs_pos and z[6] = ln vs_neg, the coordinates in which
+  // the GA searches the Stribeck speeds (they span decades).
+  double CostWithLogStribeckSpeeds(const double* z) const;
   // e_I of eq. (28) for every row, in the order of the measurements.
   Eigen::VectorXd Residuals(const double* x) const;
   // Root mean square of the residuals [N*m]: sqrt(2 J_e / N).
   double Rms(const double* x) const;
 
   std::size_t size() const { return speed_.size(); }
-  bool HasPositive() const { return rows_pos_ > 0; }
-  bool HasNegative() const { return rows_neg_ > 0; }
+  bool HasPositive() const { return positive_.rows > 0; }
+  bool HasNegative() const { return negative_.rows > 0; }
 
  private:
+  // One branch's rows with its direction folded in, so both branches evaluate as
+  //   |torque| - [Fc + (Fs - Fc) exp(-(v/vs)^2) + sigma |v|].
+  struct Branch {
+    Eigen::ArrayXd speed, speed_squared, torque, weight;
+    Eigen::Index rows = 0;
+    void Fill(const std::vector<double>& speeds, const std::vector<double>& torques);
+    // 1/2 sum of squared residuals at the branch's [Fc, Fs, vs, sigma] = p[0..3]; vs
+    // enters as 1 / vs^2.
+    double Cost(const double* p, double inverse_vs_squared) const;
+  };
+
   std::vector<double> speed_, torque_;  // all rows, in measurement order
-  // Per branch: speed, and torque with the branch's direction folded in, so both
-  // branches evaluate as  |torque| - [Fc + (Fs - Fc) exp(-(v/vs)^2) + sigma |v|];
-  // padded to whole SIMD packets with rows of weight 0.
-  Eigen::ArrayXd speed_pos_, torque_pos_, weight_pos_, speed_neg_, torque_neg_, weight_neg_;
-  std::size_t rows_pos_ = 0, rows_neg_ = 0;
+  Branch positive_, negative_;
 };
 
 // Fitness of eq. (30).

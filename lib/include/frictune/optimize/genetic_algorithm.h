@@ -16,9 +16,9 @@ namespace frictune {
 // by stochastic universal sampling on the fitness 1 / cost (eq. (30)), pair them in
 // random order, apply uniform crossover with probability p_c and mutate each gene with
 // the adaptive probability p_m(t) = p_m0 - (p_m0 - p_mT) t / T (0.1 - 0.099 t / T in the
-// paper). A mutation adds a Gaussian step whose scale is drawn log-uniformly between
-// 1e-6 and 1 times the variable's range, reflected into the box, so the same operator
-// explores early and refines the elite late.
+// paper). A mutation adds a uniform step in (-1, 1) times the variable's range times
+// 10^-k, k drawn uniformly from {0, ..., 7}, reflected into the box, so the same
+// operator explores early and refines the elite late.
 //
 // The population of M is split into islands that breed apart (each with its own elite)
 // and pass their best individual to the next island every migration_interval
@@ -26,6 +26,10 @@ namespace frictune {
 // population in a local basin in about one run of eight; islands keep several basins
 // alive until one proves best (docs/method.md has the measurements). islands = 1 is the
 // single-population GA.
+//
+// A child left identical to its parent by crossover and mutation (the elite, and late in
+// a run many others) inherits its parent's cost instead of being evaluated again, so
+// `evaluations` counts the cost calls actually made, at most M T.
 //
 // Deterministic for a seed: the random stream is drawn on one thread only and the costs
 // are independent of evaluation order, so the result is bit-identical for any number
@@ -66,9 +70,11 @@ class GeneticAlgorithm {
     std::vector<int> parents;
   };
   // One island's next generation: elite, selection, crossover and mutation of the `size`
-  // individuals at `parents_pool` into `children`.
+  // individuals at `parents_pool` into `children`, with `child_costs` set to the
+  // parent's cost for an unchanged child and NaN for one that must be evaluated.
   void Breed(const BoxProblem& problem, const double* costs, int size,
-             const double* parents_pool, double* children, double p_m, Workspace* work) const;
+             const double* parents_pool, double* children, double* child_costs, double p_m,
+             Workspace* work) const;
   Options options_;
 };
 

@@ -1,0 +1,154 @@
+// The paper's genetic-algorithm identifier on the 100-sample Table 2 sweep, beside the
+// floor of the same number of bare cost evaluations and pagmo2's sga on the same problem.
+//
+//   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
+//
+// Counters: J_e of the result and `global` = 1 when it lies in the global basin
+// (J_e < 0.1; the deceptive local minimum has J_e = 0.80, the optimum 0.01819).
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "frictune/data/csv_reader.h"
+#include "frictune/identify/bounds.h"
+#include "frictune/identify/genetic_identifier.h"
+#include "frictune/identify/objective.h"
+
+#ifdef FRICTUNE_HAVE_PAGMO
+#include <pagmo/algorithms/sga.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#endif
+
+namespace frictune {
+namespace {
+
+constexpr int kPopulation = 300;     // M, paper section 3.3
+constexpr int kGenerations = 10000;  // T
+constexpr double kGlobalBasin = 0.1;
+
+const Measurements& Table2Sweep() {
+  static const Measurements data = ReadMeasurementsCsv(
+      std::string(FRICTUNE_SOURCE_DIR) + "/data/table2_n100.csv", Drive{}, nullptr);
+  return data;
+}
+
+// A population's worth of parameter vectors drawn uniformly in the default bounds.
+std::vector<StribeckParameters> RandomPoints(int count) {
+  const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<StribeckParameters> points(count);
+  for (auto& p : points) {
+    for (int i = 0; i < StribeckParameters::kSize; ++i) {
+      p[i] = bounds.lower[i] + unit(rng) * (bounds.upper[i] - bounds.lower[i]);
+    }
+  }
+  return points;
+}
+
+// items_per_second: samples per second (1e9 / items_per_second = ns per sample).
+void BM_StribeckCost(benchmark::State& state) {
+  const StribeckObjective objective(Table2Sweep());
+  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(objective.Cost(points[i].data()));
+    i = (i + 1) % points.size();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(objective.size()));
+}
+BENCHMARK(BM_StribeckCost);
+
+// The floor: the same 3,000,000 cost evaluations as the paper's GA, in a bare loop.
+void BM_CostFloor(benchmark::State& state) {
+  const StribeckObjective objective(Table2Sweep());
+  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int t = 0; t < kGenerations; ++t) {
+      for (const auto& p : points) sum += objective.Cost(p.data());
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_CostFloor)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+Fit RunGa(int generations, int threads, std::uint64_t seed) {
+  GeneticAlgorithm::Options options;
+  options.population = kPopulation;
+  options.generations = generations;
+  options.threads = threads;
+  options.seed = seed;
+  IdentifyProblem problem;
+  problem.data = &Table2Sweep();
+  problem.bounds = DefaultStribeckBounds(Table2Sweep());
+  return GeneticIdentifier(options).Identify(problem);
+}
+
+// One generation at M = 300, measured over 100; items_per_second: generations per second.
+void BM_GaGeneration(benchmark::State& state) {
+  constexpr int kMeasured = 100;
+  for (auto _ : state) benchmark::DoNotOptimize(RunGa(kMeasured, 1, 1).cost);
+  state.SetItemsProcessed(state.iterations() * kMeasured);
+}
+BENCHMARK(BM_GaGeneration)->Unit(benchmark::kMillisecond);
+
+// The full paper GA, M = 300, T = 10,000, on 1 and 2 threads; one seed per iteration.
+void BM_PaperGa(benchmark::State& state) {
+  std::uint64_t seed = 1;
+  double global = 0.0;
+  double cost = 0.0;
+  for (auto _ : state) {
+    const Fit fit = RunGa(kGenerations, static_cast<int>(state.range(0)), seed++);
+    cost = fit.cost;
+    global += fit.cost < kGlobalBasin;
+  }
+  state.counters["J_e_last"] = cost;
+  state.counters["global_share"] = global / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PaperGa)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
+
+#ifdef FRICTUNE_HAVE_PAGMO
+// The same problem for pagmo2: J_e of eq. (29) over the same default bounds.
+struct StribeckPagmoProblem {
+  StribeckPagmoProblem() : objective(std::make_shared<StribeckObjective>(Table2Sweep())) {}
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {objective->Cost(x.data())};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
+    return {{bounds.lower.values.begin(), bounds.lower.values.end()},
+            {bounds.upper.values.begin(), bounds.upper.values.end()}};
+  }
+  std::shared_ptr<StribeckObjective> objective;
+};
+
+// pagmo2's sga with its defaults, M = 300, T = 10,000; one seed per iteration.
+void BM_PagmoSga(benchmark::State& state) {
+  unsigned seed = 1;
+  double global = 0.0;
+  double cost = 0.0;
+  for (auto _ : state) {
+    pagmo::problem problem{StribeckPagmoProblem{}};
+    pagmo::population population{problem, kPopulation, seed};
+    pagmo::sga algorithm(kGenerations, .90, 1., .02, 1., 2u, "exponential", "polynomial",
+                         "tournament", seed);
+    population = algorithm.evolve(population);
+    cost = population.champion_f()[0];
+    global += cost < kGlobalBasin;
+    ++seed;
+  }
+  state.counters["J_e_last"] = cost;
+  state.counters["global_share"] = global / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PagmoSga)->Unit(benchmark::kMillisecond)->Iterations(5);
+#endif
+
+}  // namespace
+}  // namespace frictune
+
+BENCHMARK_MAIN();
