@@ -21,6 +21,7 @@ struct GenerateOptions {
   std::string output_path;
   std::string column = "torque";
   Drive drive;
+  std::string json_path;
 };
 
 int RunGenerate(const GenerateOptions& options) {
@@ -57,6 +58,17 @@ int RunGenerate(const GenerateOptions& options) {
   }
   WriteFileAtomically(options.output_path, csv);
   std::cout << "wrote " << data.size() << " rows to " << options.output_path << '\n';
+  if (!options.json_path.empty()) {
+    nlohmann::json params_json;
+    for (int i = 0; i < StribeckParameters::kSize; ++i) {
+      params_json[StribeckParameters::Names()[i]] = params[i];
+    }
+    const nlohmann::json json = {{"output", options.output_path}, {"rows", data.size()},
+                                 {"params", params_json},         {"noise", options.noise_sd},
+                                 {"speeds", options.speeds},      {"seed", options.seed},
+                                 {"column", options.column}};
+    WriteFileAtomically(options.json_path, json.dump(2) + "\n");
+  }
   return 0;
 }
 
@@ -65,10 +77,11 @@ int RunGenerate(const GenerateOptions& options) {
 void AddGenerateCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* command = app.add_subcommand(
-      "generate",
-      "Make a synthetic constant-speed sweep from known Stribeck parameters, for testing\n"
-      "identifiers against the truth.\n"
-      "Example: frictune generate --preset paper-table2 --noise 0.02 --seed 7 -o sweep.csv");
+      "generate", "Make a synthetic constant-speed sweep from known Stribeck parameters");
+  command->footer(
+      "Synthetic data tests an identifier against the truth: torque = T_f(speed) of\n"
+      "eq. (25) plus seeded Gaussian noise.\n\n"
+      "Example:\n  frictune generate --preset paper-table2 --noise 0.02 --seed 7 -o sweep.csv");
   auto* params = command->add_option("--params", options->params_path,
                                      "Parameters: identify JSON (its 'params') or an object "
                                      "of the eight names");
@@ -89,6 +102,8 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->capture_default_str();
   AddDriveOptions(*command, &options->drive);
   command->add_option("-o,--output", options->output_path, "Output CSV")->required();
+  command->add_option("--json", options->json_path,
+                      "Also write what was generated (parameters, speeds, noise, seed) as JSON");
   command->callback([options, runner] { *runner = [options] { return RunGenerate(*options); }; });
 }
 

@@ -57,8 +57,9 @@ int RunIdentify(IdentifyOptions options) {
   std::cout << "frictune identify: " << data.source << " (" << data.size() << " rows: "
             << data.CountPositive() << " positive, " << data.CountNegative()
             << " negative speeds)\n"
-            << "method: ga (population " << options.ga.population << ", generations "
-            << options.ga.generations << ", seed " << options.ga.seed << ")\n\n"
+            << "method: ga (population " << options.ga.population << " in "
+            << options.ga.islands << " islands, generations " << options.ga.generations
+            << ", seed " << options.ga.seed << ")\n\n"
             << FormatFitTable(fit, MeanAbsTorque(data));
   if (!options.json_path.empty()) {
     nlohmann::json json = FitToJson(fit);
@@ -75,11 +76,13 @@ int RunIdentify(IdentifyOptions options) {
 void AddIdentifyCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<IdentifyOptions>();
   CLI::App* command = app.add_subcommand(
-      "identify",
-      "Fit the asymmetric Stribeck model (paper eq. 25) to a constant-speed sweep.\n"
-      "DATA.csv has a 'speed' column [rad/s] and a 'torque' [N*m] or 'current' [A] column;\n"
-      "current becomes torque = i1*eta1*kT*current. The method minimises J_e of eq. (29).\n"
-      "Example: frictune identify data/example_sweep.csv --seed 3 --json fit.json");
+      "identify", "Fit the asymmetric Stribeck friction model to a constant-speed sweep");
+  command->footer(
+      "DATA.csv has a 'speed' column [rad/s] and a 'torque' [N*m] or 'current' [A] column,\n"
+      "one row per constant-speed run ('#' lines are comments). Current becomes torque\n"
+      "through the drive, torque = i1*eta1*kT*current. The method minimises\n"
+      "J_e = 1/2 sum (torque - T_f(speed))^2 (paper eq. 29) over the model of eq. (25).\n\n"
+      "Example:\n  frictune identify data/example_sweep.csv --seed 3 --json fit.json");
   command->add_option("DATA.csv", options->data_path, "Measurement CSV")->required();
   command->add_option("--method", options->method, "Identification method")
       ->check(CLI::IsMember({"ga"}))
@@ -89,6 +92,15 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
       ->capture_default_str();
   command->add_option("--generations", options->ga.generations,
                       "GA generations T (paper: 10000)")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  command->add_option("--islands", options->ga.islands,
+                      "Subpopulations that breed apart and exchange their best (1 = one\n"
+                      "panmictic population)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  command->add_option("--migration", options->ga.migration_interval,
+                      "Generations between migrations of the islands' best individuals")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   command->add_option("--crossover", options->ga.crossover_probability,
