@@ -7,6 +7,9 @@ target_include_directories(frictune_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(frictune_tests PRIVATE
   FRICTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FRICTUNE_CLI="$<TARGET_FILE:frictune_cli>")
+if(FRICTUNE_SANITIZE)
+  target_compile_definitions(frictune_tests PRIVATE FRICTUNE_SANITIZED=1)
+endif()
 add_dependencies(frictune_tests frictune_cli)
 
 # Tests mirror lib/: one folder per concept, each adding its sources.

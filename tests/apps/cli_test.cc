@@ -8,9 +8,11 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
-#include "test_paths.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {
@@ -34,8 +36,11 @@ CommandResult Frictune(const std::string& arguments) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id keeps concurrent runs of the suite (two build folders) apart.
     folder_ = std::filesystem::temp_directory_path() /
-              ("frictune_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+              ("frictune_cli_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+               "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_paths.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {

@@ -7,7 +7,7 @@
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/synthetic.h"
 #include "frictune/identify/objective.h"
-#include "test_paths.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {
@@ -24,6 +24,7 @@ Fit IdentifyWithGa(const Measurements& data, std::uint64_t seed) {
 // Table 2 has a deceptive local minimum (J_e = 0.80 at Fc_pos = 0, vs_pos = 3.7) beside
 // the global one (J_e = 0.01819); the truth itself costs 0.020945 on this noisy sweep.
 TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
+  if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
   const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
   const double truth_cost =
       StribeckObjective(data).Cost(StribeckParameters::PaperTable2().data());
@@ -37,6 +38,7 @@ TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
 }
 
 TEST(GeneticIdentifier, RecoversEveryParameterWithinTwoPercentWithoutNoise) {
+  if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
   const StribeckParameters truth = StribeckParameters::PaperTable2();
   const Measurements data =
       GenerateStribeckSweep(truth, ParseSpeedSweep("log:0.02:5:50"), 0.0, 1);
@@ -48,6 +50,7 @@ TEST(GeneticIdentifier, RecoversEveryParameterWithinTwoPercentWithoutNoise) {
 }
 
 TEST(GeneticIdentifier, FitsTheMeasuredDrive1SweepWithin3PercentRms) {
+  if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
   const Measurements data = ReadMeasurementsCsv(
       testing::SourcePath("data/measured/rvimlab_tro2021_drive1_steady_state.csv"), Drive{},
       nullptr);

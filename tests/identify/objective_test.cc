@@ -6,7 +6,7 @@
 #include <random>
 
 #include "frictune/data/csv_reader.h"
-#include "test_paths.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {

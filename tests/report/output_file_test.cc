@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace frictune {
 namespace {
 
@@ -17,7 +19,8 @@ std::string Slurp(const std::filesystem::path& path) {
 }
 
 TEST(WriteFileAtomically, ReplacesTheFileAndLeavesNoTemporary) {
-  const auto folder = std::filesystem::temp_directory_path() / "frictune_output_file_test";
+  const auto folder = std::filesystem::temp_directory_path() /
+                      ("frictune_output_file_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const auto path = folder / "out.json";
