@@ -1,13 +1,14 @@
 #include "frictune/data/csv_reader.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+
+#include "frictune/data/parse_number.h"
 
 namespace frictune {
 namespace {
@@ -46,20 +47,17 @@ double ParseCell(const std::string& cell, const std::string& source, int line, i
                  const std::string& column_name) {
   if (cell.empty()) Fail(source, line, column, "empty cell in column '" + column_name + "'");
   double value = 0.0;
-  const char* begin = cell.data();
-  const char* end = begin + cell.size();
-  if (*begin == '+') ++begin;  // from_chars does not take a leading '+'
-  const auto [rest, error] = std::from_chars(begin, end, value);
-  if (error == std::errc::result_out_of_range) {
-    Fail(source, line, column, "'" + cell + "' is out of the range of a double");
+  switch (ParseNumber(cell, &value)) {
+    case NumberParse::kOk:
+      return value;
+    case NumberParse::kOutOfRange:
+      Fail(source, line, column, "'" + cell + "' is out of the range of a double");
+    case NumberParse::kNotFinite:
+      Fail(source, line, column, "'" + cell + "' is not a finite number");
+    case NumberParse::kNotANumber:
+      break;
   }
-  if (error != std::errc() || rest != end) {
-    Fail(source, line, column, "'" + cell + "' is not a number");
-  }
-  if (!std::isfinite(value)) {
-    Fail(source, line, column, "'" + cell + "' is not a finite number");
-  }
-  return value;
+  Fail(source, line, column, "'" + cell + "' is not a number");
 }
 
 std::string ListLines(const std::vector<int>& lines) {
@@ -93,9 +91,7 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
       for (std::size_t c = 0; c < cells.size(); ++c) {
         if (cells[c].empty()) Fail(source, line_number, c + 1, "empty column name in header");
         double ignored = 0.0;
-        const auto [rest, error] =
-            std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), ignored);
-        if (error == std::errc() && rest == cells[c].data() + cells[c].size()) {
+        if (ParseNumber(cells[c], &ignored) == NumberParse::kOk) {
           Fail(source, line_number, c + 1,
                "expected a header line naming the columns, found the number '" + cells[c] +
                    "'");

@@ -1,22 +1,19 @@
 #include "frictune/data/synthetic.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include "frictune/data/parse_number.h"
 
 namespace frictune {
 namespace {
 
 double ParseSpeed(const std::string& text, const std::string& specification) {
   double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [rest, error] = std::from_chars(begin, end, value);
-  if (text.empty() || error != std::errc() || rest != end || !std::isfinite(value)) {
+  if (ParseNumber(text, &value) != NumberParse::kOk) {
     throw std::invalid_argument("speeds '" + specification + "': '" + text +
                                 "' is not a finite number");
   }

@@ -1,9 +1,10 @@
 #include "frictune/identify/bounds.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "frictune/data/parse_number.h"
 
 namespace frictune {
 namespace {
@@ -16,14 +17,11 @@ bool IsMagnitude(int i) {
          i == StribeckParameters::kFcNeg || i == StribeckParameters::kFsNeg;
 }
 
-double ParseNumber(const std::string& text, const std::string& assignment) {
+double ParseBound(const std::string& text, const std::string& assignment) {
   double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [rest, error] = std::from_chars(begin, end, value);
-  if (text.empty() || error != std::errc() || rest != end) {
-    throw std::invalid_argument("bound '" + assignment + "': '" + text + "' is not a number");
+  if (ParseNumber(text, &value) != NumberParse::kOk) {
+    throw std::invalid_argument("bound '" + assignment + "': '" + text +
+                                "' is not a finite number");
   }
   return value;
 }
@@ -67,8 +65,8 @@ void StribeckBounds::Apply(const std::string& assignment) {
                                 "' is not of the form NAME=LOWER:UPPER, e.g. vs_pos=0.01:2");
   }
   const int i = StribeckParameters::IndexOf(assignment.substr(0, equals));
-  lower[i] = ParseNumber(assignment.substr(equals + 1, colon - equals - 1), assignment);
-  upper[i] = ParseNumber(assignment.substr(colon + 1), assignment);
+  lower[i] = ParseBound(assignment.substr(equals + 1, colon - equals - 1), assignment);
+  upper[i] = ParseBound(assignment.substr(colon + 1), assignment);
 }
 
 StribeckBounds DefaultStribeckBounds(const Measurements& data) {

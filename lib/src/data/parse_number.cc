@@ -1,0 +1,21 @@
+#include "frictune/data/parse_number.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace frictune {
+
+NumberParse ParseNumber(std::string_view text, double* value) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;  // from_chars does not take a leading '+'
+  double parsed = 0.0;
+  const auto [rest, error] = std::from_chars(begin, end, parsed);
+  if (error == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
+  if (begin == end || error != std::errc() || rest != end) return NumberParse::kNotANumber;
+  if (!std::isfinite(parsed)) return NumberParse::kNotFinite;
+  *value = parsed;
+  return NumberParse::kOk;
+}
+
+}  // namespace frictune
