@@ -70,6 +70,11 @@ TEST(CsvReader, AcceptsWindowsLineEndingsSpacesAndPlusSigns) {
   EXPECT_DOUBLE_EQ(data.torque[0], 2e-3);
 }
 
+TEST(CsvReader, IgnoresAByteOrderMark) {
+  const Measurements data = Parse("\xEF\xBB\xBFspeed,torque\n1,2\n");
+  EXPECT_DOUBLE_EQ(data.torque[0], 2.0);
+}
+
 TEST(CsvReader, RejectsANonNumericCellWithLineAndColumn) {
   EXPECT_EQ(ErrorOf("speed,torque\n1,2\n3,abc\n"), "run3.csv:3:2: 'abc' is not a number");
   EXPECT_EQ(ErrorOf("speed,torque\n1,2x\n"), "run3.csv:2:2: '2x' is not a number");

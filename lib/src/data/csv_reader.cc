@@ -83,6 +83,8 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
 
   while (std::getline(stream, raw)) {
     ++line_number;
+    // Spreadsheets often start UTF-8 files with a byte-order mark; it is not data.
+    if (line_number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);
     const std::string line = Trim(raw);
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> cells = SplitCells(line);
