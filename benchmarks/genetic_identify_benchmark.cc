@@ -113,27 +113,49 @@ BENCHMARK(BM_PaperGa)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMill
     ->Iterations(10);
 
 #ifdef FRICTUNE_HAVE_PAGMO
-// The same problem for pagmo2: J_e of eq. (29) over the same default bounds.
+std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {
+  const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
+  return {{bounds.lower.values.begin(), bounds.lower.values.end()},
+          {bounds.upper.values.begin(), bounds.upper.values.end()}};
+}
+
+// The same problem for pagmo2: J_e of eq. (29) by frictune's vectorised objective, over
+// the same default bounds.
 struct StribeckPagmoProblem {
   StribeckPagmoProblem() : objective(std::make_shared<StribeckObjective>(Table2Sweep())) {}
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     return {objective->Cost(x.data())};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
-    return {{bounds.lower.values.begin(), bounds.lower.values.end()},
-            {bounds.upper.values.begin(), bounds.upper.values.end()}};
+    return PagmoBounds();
   }
   std::shared_ptr<StribeckObjective> objective;
 };
 
+// The same J_e written as a user of pagmo2 would: a loop over the samples of eq. (28).
+struct PlainStribeckPagmoProblem {
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    const Measurements& data = Table2Sweep();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      const double e = data.torque[i] - StribeckTorque(x.data(), data.speed[i]);
+      sum += e * e;
+    }
+    return {0.5 * sum};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return PagmoBounds();
+  }
+};
+
 // pagmo2's sga with its defaults, M = 300, T = 10,000; one seed per iteration.
+template <typename Problem>
 void BM_PagmoSga(benchmark::State& state) {
   unsigned seed = 1;
   double global = 0.0;
   double cost = 0.0;
   for (auto _ : state) {
-    pagmo::problem problem{StribeckPagmoProblem{}};
+    pagmo::problem problem{Problem{}};
     pagmo::population population{problem, kPopulation, seed};
     pagmo::sga algorithm(kGenerations, .90, 1., .02, 1., 2u, "exponential", "polynomial",
                          "tournament", seed);
@@ -145,7 +167,10 @@ void BM_PagmoSga(benchmark::State& state) {
   state.counters["J_e_last"] = cost;
   state.counters["global_share"] = global / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_PagmoSga)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_TEMPLATE(BM_PagmoSga, StribeckPagmoProblem)->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_TEMPLATE(BM_PagmoSga, PlainStribeckPagmoProblem)->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 #endif
 
 }  // namespace
