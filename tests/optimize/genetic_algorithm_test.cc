@@ -101,6 +101,17 @@ TEST(GeneticAlgorithm, TreatsNonFiniteCostsAsWorst) {
   EXPECT_NEAR(result.cost, 0.0, 1e-5);
 }
 
+TEST(GeneticAlgorithm, PassesOnAnExceptionFromTheCostFunction) {
+  BoxProblem problem = ShiftedSphere();
+  problem.cost = [](const double* x) -> double {
+    if (x[0] > 4.0) throw std::runtime_error("simulation diverged");
+    return x[0] * x[0];
+  };
+  GeneticAlgorithm::Options options = SmallRun();
+  options.threads = 2;
+  EXPECT_THROW(GeneticAlgorithm(options).Minimize(problem), std::runtime_error);
+}
+
 TEST(GeneticAlgorithm, StallStopEndsARunThatNoLongerImproves) {
   BoxProblem flat = ShiftedSphere();
   flat.cost = [](const double*) { return 1.0; };

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -197,13 +198,21 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
 
   for (int t = 0; t < generations; ++t) {
     std::int64_t evaluated = 0;
+    // An exception must not leave an OpenMP region: the first one is kept and rethrown.
+    std::exception_ptr failure;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : evaluated)
     for (int i = 0; i < m; ++i) {
       if (!std::isnan(costs[i])) continue;
-      const double cost = problem.cost(individual(population, i));
-      costs[i] = std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
+      try {
+        const double cost = problem.cost(individual(population, i));
+        costs[i] = std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
+      } catch (...) {
+#pragma omp critical(frictune_genetic_failure)
+        if (!failure) failure = std::current_exception();
+      }
       ++evaluated;
     }
+    if (failure) std::rethrow_exception(failure);
     result.evaluations += evaluated;
     result.iterations = t + 1;
 
