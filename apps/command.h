@@ -13,6 +13,7 @@ using Runner = std::function<int()>;
 
 void AddIdentifyCommand(CLI::App& app, Runner* runner);
 void AddGenerateCommand(CLI::App& app, Runner* runner);
+void AddSimulateCommand(CLI::App& app, Runner* runner);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);

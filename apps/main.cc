@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   frictune::cli::Runner runner;
   frictune::cli::AddIdentifyCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
+  frictune::cli::AddSimulateCommand(app, &runner);
 
   try {
     app.parse(argc, argv);

@@ -10,8 +10,12 @@ target_link_libraries(frictune
   PRIVATE Ceres::ceres NLopt::nlopt OpenMP::OpenMP_CXX Boost::headers)
 
 # One folder per concept; each adds its own sources to the target.
+add_subdirectory(src/common)
 add_subdirectory(src/data)
 add_subdirectory(src/friction)
 add_subdirectory(src/optimize)
 add_subdirectory(src/identify)
 add_subdirectory(src/report)
+add_subdirectory(src/plant)
+add_subdirectory(src/control)
+add_subdirectory(src/sim)

@@ -10,26 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/run_frictune.h"
 #include "test_paths.h"
 
 namespace frictune {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult Frictune(const std::string& arguments) {
-  const std::string command = std::string(FRICTUNE_CLI) + " " + arguments + " 2>&1";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using testing::CommandResult;
+using testing::Frictune;
 
 class Cli : public ::testing::Test {
  protected:

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "frictune/control/anftsm.h"
+#include "frictune/control/nonsingular_terminal_sliding_mode.h"
+#include "frictune/control/pid.h"
+#include "frictune/control/sliding_mode.h"
+#include "frictune/control/terminal_sliding_mode.h"
+#include "frictune/data/drive.h"
+#include "frictune/plant/disturbance.h"
+#include "frictune/plant/equilibrator.h"
+#include "frictune/plant/manipulator.h"
+#include "frictune/sim/encoder.h"
+#include "frictune/sim/metrics.h"
+#include "frictune/sim/reference.h"
+#include "frictune/sim/simulator.h"
+
+namespace frictune {
+
+// Everything a closed-loop run needs. The defaults are the paper's values where it gives
+// them and frictune's assumptions elsewhere (docs/assumptions.md); the configuration file
+// data/picking_manipulator.json holds the same values with a unit and a note on each.
+struct ScenarioSettings {
+  double duration = 10.0;       // simulated time [s], > 0
+  double initial_angle = 0.0;   // x(0) [rad]
+  double initial_speed = 0.0;   // x'(0) [rad/s]
+  std::uint64_t seed = 1;       // noise seed (disturbance noise, encoder noise)
+};
+
+struct SimulationConfig {
+  ManipulatorParameters plant;           // keys plant.*
+  Drive drive;                           // drive.gear_ratio, efficiency, torque_constant
+  EquilibratorParameters equilibrator;   // equilibrator.*
+  DigitalControlSettings control;        // control.sample_time, control.substeps,
+                                         // drive.current_limit
+  // friction.model: "paper-table2", "none" or an identify JSON (its params); the plant's.
+  std::string friction_model = "paper-table2";
+  // friction.compensation: "model" (the plant's model), "off", or an identify JSON.
+  std::string friction_compensation = "model";
+  double zero_speed_band = 0.005;        // friction.zero_speed_band [rad/s], > 0
+  std::string controller = "anftsm";     // controller.kind: anftsm | smc | tsm | ntsm | pid
+  double nominal_payload = 0.0;          // controller.nominal_payload: what it assumes [kg]
+  AnftsmSettings anftsm;
+  SlidingModeSettings smc;
+  TerminalSlidingModeSettings tsm;
+  NonsingularTerminalSlidingModeSettings ntsm;
+  PidSettings pid;
+  SensorSettings sensor;
+  ReferenceSettings reference;
+  DisturbanceParameters disturbance;
+  MetricsSettings metrics;
+  ScenarioSettings scenario;
+};
+
+// One setting by its dotted key, e.g. "plant.payload".
+struct ConfigField {
+  std::string key;
+  std::variant<double*, int*, std::uint64_t*, std::string*, SwitchingFunction::Kind*> target;
+};
+std::vector<ConfigField> ConfigFields(SimulationConfig& config);
+
+// Reads a configuration file: sections of keys, each {"value": ..., "unit": "...",
+// "note": "..."} or a bare value. Keys not given keep their defaults. Throws
+// std::invalid_argument naming `source` and the unknown key or the badly typed value.
+void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
+                     SimulationConfig* config);
+// Applies "key=value", e.g. "plant.payload=1.5". Throws std::invalid_argument naming the
+// key for an unknown key or a value of the wrong type.
+void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config);
+// The settings as {section: {key: value}}.
+nlohmann::json ConfigToJson(const SimulationConfig& config);
+
+}  // namespace frictune

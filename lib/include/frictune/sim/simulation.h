@@ -1,0 +1,48 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "frictune/control/controller.h"
+#include "frictune/control/nominal_model.h"
+#include "frictune/plant/manipulator.h"
+#include "frictune/sim/config.h"
+#include "frictune/sim/metrics.h"
+#include "frictune/sim/trajectory.h"
+
+namespace frictune {
+
+// The controllers a configuration can name, in the order of the command's help.
+const std::vector<std::string>& ControllerKinds();
+
+// The friction of a joint from a model name: "paper-table2" (Table 2), "none", or the
+// path of an identify JSON (its params). Throws std::invalid_argument naming the file.
+JointFriction FrictionFromModel(const std::string& model, double zero_speed_band);
+
+// The true plant of a configuration (its payload, its friction model).
+Manipulator MakePlant(const SimulationConfig& config);
+// What the controller knows: the nominal payload, and the compensation friction.
+NominalModel MakeNominalModel(const SimulationConfig& config);
+// The controller named by controller.kind, with its settings.
+std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
+                                           const NominalModel& model);
+
+struct SimulationResult {
+  Trajectory trajectory;
+  Metrics metrics;
+  double inertia = 0.0;          // the true plant's J [kg*m^2]
+  double nominal_inertia = 0.0;  // the controller's J [kg*m^2]
+};
+
+// Builds everything from the configuration, runs the closed loop and measures it.
+// Throws std::invalid_argument naming the first bad setting by its key.
+SimulationResult Simulate(const SimulationConfig& config);
+
+// {"controller", "metrics": {...}, "plant": {...}, "config": {...}} with the metric keys
+// of the contract (convergence_time null when the error never settles).
+nlohmann::json SimulationResultToJson(const SimulationConfig& config,
+                                      const SimulationResult& result);
+
+}  // namespace frictune

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <array>
+
+#include "frictune/control/controller.h"
+#include "frictune/plant/disturbance.h"
+#include "frictune/plant/manipulator.h"
+#include "frictune/sim/encoder.h"
+#include "frictune/sim/reference.h"
+#include "frictune/sim/trajectory.h"
+
+namespace frictune {
+
+// Digital control as on a real drive.
+struct DigitalControlSettings {
+  double sample_time = 1e-3;   // controller period [s], > 0
+  int substeps = 4;            // RK4 steps of the plant per period [-], >= 1
+  double current_limit = 3.0;  // drive saturation |I| <= this [A], > 0
+};
+
+// The closed loop: at each sample t_k = k Ts the controller reads the sensor and the
+// reference and sets the current, which the drive saturates and holds (zero-order hold)
+// while the plant is integrated to t_k+1 by `substeps` fixed RK4 steps; the disturbance
+// is evaluated at every RK4 stage.
+class Simulator {
+ public:
+  // Throws std::invalid_argument naming a bad sample time, substep count or limit, or a
+  // substep too long for the friction's stiction slope (RK4 needs h * slope / J <= 2).
+  Simulator(const Manipulator& plant, const Disturbance& disturbance,
+            const ReferenceSettings& reference, const DigitalControlSettings& settings);
+
+  using State = std::array<double, 2>;  // theta [rad], theta' [rad/s]
+
+  // Runs from `initial` for `duration` [s] (rounded to whole periods); returns one sample
+  // per period, the last at the end.
+  Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
+                 double duration) const;
+
+  // Plant derivative with the current held: (theta', theta'').
+  State Derivative(double time, const State& state, double current) const;
+
+ private:
+  Manipulator plant_;
+  Disturbance disturbance_;
+  ReferenceSettings reference_;
+  DigitalControlSettings settings_;
+};
+
+}  // namespace frictune

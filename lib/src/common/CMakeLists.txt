@@ -1,0 +1,1 @@
+target_sources(frictune PRIVATE validation.cc)

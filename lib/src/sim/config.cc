@@ -1,0 +1,219 @@
+#include "frictune/sim/config.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace frictune {
+namespace {
+
+using Kind = SwitchingFunction::Kind;
+
+std::string SwitchingName(Kind kind) { return kind == Kind::kSign ? "sgn" : "sat"; }
+
+ConfigField* FindField(std::vector<ConfigField>& fields, const std::string& key) {
+  for (ConfigField& field : fields) {
+    if (field.key == key) return &field;
+  }
+  return nullptr;
+}
+
+[[noreturn]] void RejectType(const std::string& key, const char* expected, const std::string& seen) {
+  throw std::invalid_argument(key + " must be " + expected + ", while " + seen + " was given");
+}
+
+void Assign(const ConfigField& field, const nlohmann::json& value) {
+  const std::string& key = field.key;
+  const std::string seen = value.dump();
+  std::visit(
+      [&](auto* target) {
+        using T = std::remove_pointer_t<decltype(target)>;
+        if constexpr (std::is_same_v<T, double>) {
+          if (!value.is_number()) RejectType(key, "a number", seen);
+          *target = value.get<double>();
+        } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
+          if (!value.is_number_integer() || (std::is_same_v<T, std::uint64_t> && value.get<long long>() < 0)) {
+            RejectType(key, "a non-negative integer", seen);
+          }
+          *target = value.get<T>();
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          if (!value.is_string()) RejectType(key, "a string", seen);
+          *target = value.get<std::string>();
+        } else {
+          if (!value.is_string()) RejectType(key, "sat or sgn", seen);
+          *target = SwitchingFunction::KindFromName(key, value.get<std::string>());
+        }
+      },
+      field.target);
+}
+
+// Text from the command line: numbers parsed in full (so "nan" and "1e400" reach the
+// range checks and are rejected there with the value), everything else as a string.
+nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& text) {
+  if (std::holds_alternative<std::string*>(field.target) ||
+      std::holds_alternative<Kind*>(field.target)) {
+    return text;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double number = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') RejectType(field.key, "a number", "'" + text + "'");
+  if (std::holds_alternative<double*>(field.target)) return number;
+  const long long integer = std::strtoll(text.c_str(), &end, 10);
+  if (*end != '\0') RejectType(field.key, "an integer", "'" + text + "'");
+  return integer;
+}
+
+[[noreturn]] void RejectUnknown(const std::string& source, const std::string& key) {
+  throw std::invalid_argument(source + ": unknown key '" + key +
+                              "' (the keys are those of data/picking_manipulator.json)");
+}
+
+}  // namespace
+
+std::vector<ConfigField> ConfigFields(SimulationConfig& c) {
+  return {
+      {"plant.rotor_inertia", &c.plant.rotor_inertia},
+      {"plant.arm_mass", &c.plant.arm_mass},
+      {"plant.arm_length", &c.plant.arm_length},
+      {"plant.arm_center_of_mass", &c.plant.arm_center_of_mass},
+      {"plant.arm_inertia", &c.plant.arm_inertia},
+      {"plant.payload", &c.plant.payload},
+      {"plant.gravity", &c.plant.gravity},
+      {"drive.gear_ratio", &c.drive.gear_ratio},
+      {"drive.efficiency", &c.drive.efficiency},
+      {"drive.torque_constant", &c.drive.torque_constant},
+      {"drive.current_limit", &c.control.current_limit},
+      {"equilibrator.initial_pressure", &c.equilibrator.initial_pressure},
+      {"equilibrator.piston_area", &c.equilibrator.piston_area},
+      {"equilibrator.initial_gas_volume", &c.equilibrator.initial_gas_volume},
+      {"equilibrator.polytropic_index", &c.equilibrator.polytropic_index},
+      {"equilibrator.lever_arm", &c.equilibrator.lever_arm},
+      {"equilibrator.neutral_angle", &c.equilibrator.neutral_angle},
+      {"equilibrator.stroke", &c.equilibrator.stroke},
+      {"friction.model", &c.friction_model},
+      {"friction.compensation", &c.friction_compensation},
+      {"friction.zero_speed_band", &c.zero_speed_band},
+      {"control.sample_time", &c.control.sample_time},
+      {"control.substeps", &c.control.substeps},
+      {"sensor.kind", &c.sensor.kind},
+      {"sensor.resolution", &c.sensor.resolution},
+      {"sensor.noise_sd", &c.sensor.noise_sd},
+      {"sensor.speed_filter_time_constant", &c.sensor.speed_filter_time_constant},
+      {"controller.kind", &c.controller},
+      {"controller.nominal_payload", &c.nominal_payload},
+      {"anftsm.a1", &c.anftsm.a1},
+      {"anftsm.a2", &c.anftsm.a2},
+      {"anftsm.k1", &c.anftsm.k1},
+      {"anftsm.k2", &c.anftsm.k2},
+      {"anftsm.k", &c.anftsm.k},
+      {"anftsm.eta", &c.anftsm.eta},
+      {"anftsm.gamma", &c.anftsm.gamma},
+      {"anftsm.initial_estimate", &c.anftsm.initial_estimate},
+      {"anftsm.estimate_limit", &c.anftsm.estimate_limit},
+      {"anftsm.adaptation_dead_zone", &c.anftsm.adaptation_dead_zone},
+      {"anftsm.switching", &c.anftsm.switching.kind},
+      {"anftsm.boundary_layer", &c.anftsm.switching.boundary_layer},
+      {"smc.lambda", &c.smc.lambda},
+      {"smc.k", &c.smc.k},
+      {"smc.switching_gain", &c.smc.switching.gain},
+      {"smc.eta", &c.smc.switching.eta},
+      {"smc.switching", &c.smc.switching.function.kind},
+      {"smc.boundary_layer", &c.smc.switching.function.boundary_layer},
+      {"tsm.alpha", &c.tsm.alpha},
+      {"tsm.q", &c.tsm.q},
+      {"tsm.p", &c.tsm.p},
+      {"tsm.switching_gain", &c.tsm.switching.gain},
+      {"tsm.eta", &c.tsm.switching.eta},
+      {"tsm.error_floor", &c.tsm.error_floor},
+      {"tsm.switching", &c.tsm.switching.function.kind},
+      {"tsm.boundary_layer", &c.tsm.switching.function.boundary_layer},
+      {"ntsm.beta", &c.ntsm.beta},
+      {"ntsm.p", &c.ntsm.p},
+      {"ntsm.q", &c.ntsm.q},
+      {"ntsm.switching_gain", &c.ntsm.switching.gain},
+      {"ntsm.eta", &c.ntsm.switching.eta},
+      {"ntsm.switching", &c.ntsm.switching.function.kind},
+      {"ntsm.boundary_layer", &c.ntsm.switching.function.boundary_layer},
+      {"pid.kp", &c.pid.kp},
+      {"pid.ki", &c.pid.ki},
+      {"pid.kd", &c.pid.kd},
+      {"reference.kind", &c.reference.kind},
+      {"reference.amplitude", &c.reference.amplitude},
+      {"reference.angular_frequency", &c.reference.angular_frequency},
+      {"reference.offset", &c.reference.offset},
+      {"reference.start_time", &c.reference.start_time},
+      {"reference.move_time", &c.reference.move_time},
+      {"disturbance.kind", &c.disturbance.kind},
+      {"disturbance.step_torque", &c.disturbance.step_torque},
+      {"disturbance.step_time", &c.disturbance.step_time},
+      {"disturbance.sine_amplitude", &c.disturbance.sine_amplitude},
+      {"disturbance.sine_frequency", &c.disturbance.sine_frequency},
+      {"disturbance.noise_sd", &c.disturbance.noise_sd},
+      {"disturbance.noise_bandwidth", &c.disturbance.noise_bandwidth},
+      {"metrics.tolerance", &c.metrics.tolerance},
+      {"metrics.steady_start", &c.metrics.steady_start},
+      {"scenario.duration", &c.scenario.duration},
+      {"scenario.initial_angle", &c.scenario.initial_angle},
+      {"scenario.initial_speed", &c.scenario.initial_speed},
+      {"scenario.seed", &c.scenario.seed},
+  };
+}
+
+void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
+                     SimulationConfig* config) {
+  if (!json.is_object()) throw std::invalid_argument(source + ": expected a JSON object");
+  std::vector<ConfigField> fields = ConfigFields(*config);
+  for (const auto& [section, keys] : json.items()) {
+    if (section == "about") continue;  // the file's description
+    if (!keys.is_object()) RejectUnknown(source, section);
+    for (const auto& [name, entry] : keys.items()) {
+      const std::string key = section + "." + name;
+      const ConfigField* field = FindField(fields, key);
+      if (!field) RejectUnknown(source, key);
+      const bool documented = entry.is_object();
+      if (documented && !entry.contains("value")) {
+        throw std::invalid_argument(source + ": " + key + " has no \"value\"");
+      }
+      try {
+        Assign(*field, documented ? entry.at("value") : entry);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(source + ": " + error.what());
+      }
+    }
+  }
+}
+
+void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos) {
+    throw std::invalid_argument("--set '" + assignment + "' must have the form key=value");
+  }
+  const std::string key = assignment.substr(0, equals);
+  std::vector<ConfigField> fields = ConfigFields(*config);
+  const ConfigField* field = FindField(fields, key);
+  if (!field) RejectUnknown("--set", key);
+  Assign(*field, ParseOverrideValue(*field, assignment.substr(equals + 1)));
+}
+
+nlohmann::json ConfigToJson(const SimulationConfig& config) {
+  SimulationConfig copy = config;
+  nlohmann::json json = nlohmann::json::object();
+  for (const ConfigField& field : ConfigFields(copy)) {
+    const std::size_t dot = field.key.find('.');
+    nlohmann::json& slot = json[field.key.substr(0, dot)][field.key.substr(dot + 1)];
+    std::visit(
+        [&slot](auto* target) {
+          using T = std::remove_pointer_t<decltype(target)>;
+          if constexpr (std::is_same_v<T, Kind>) {
+            slot = SwitchingName(*target);
+          } else {
+            slot = *target;
+          }
+        },
+        field.target);
+  }
+  return json;
+}
+
+}  // namespace frictune

@@ -1,0 +1,117 @@
+#include "frictune/sim/simulation.h"
+
+#include <stdexcept>
+
+#include "frictune/control/anftsm.h"
+#include "frictune/control/nonsingular_terminal_sliding_mode.h"
+#include "frictune/control/pid.h"
+#include "frictune/control/sliding_mode.h"
+#include "frictune/control/terminal_sliding_mode.h"
+#include "frictune/report/fit_json.h"
+#include "frictune/sim/encoder.h"
+#include "frictune/sim/simulator.h"
+#include "frictune/validation.h"
+
+namespace frictune {
+
+const std::vector<std::string>& ControllerKinds() {
+  static const std::vector<std::string> kinds = {"anftsm", "smc", "tsm", "ntsm", "pid"};
+  return kinds;
+}
+
+JointFriction FrictionFromModel(const std::string& model, double zero_speed_band) {
+  JointFriction friction;
+  friction.zero_speed_band = zero_speed_band;
+  if (model == "none") {
+    friction.enabled = false;
+  } else if (model == "paper-table2") {
+    friction.parameters = StribeckParameters::PaperTable2();
+  } else {
+    friction.parameters = StribeckParametersFromJson(ReadJsonFile(model), model);
+  }
+  return friction;
+}
+
+Manipulator MakePlant(const SimulationConfig& config) {
+  return Manipulator(config.plant, config.drive, config.equilibrator,
+                     FrictionFromModel(config.friction_model, config.zero_speed_band));
+}
+
+NominalModel MakeNominalModel(const SimulationConfig& config) {
+  ManipulatorParameters nominal = config.plant;
+  RequireAtLeast("controller.nominal_payload", config.nominal_payload, 0.0);
+  nominal.payload = config.nominal_payload;
+  const std::string& compensation = config.friction_compensation;
+  const std::string model = compensation == "model" ? config.friction_model
+                            : compensation == "off" ? "none"
+                                                    : compensation;
+  return NominalModel(Manipulator(nominal, config.drive, config.equilibrator,
+                                  FrictionFromModel(model, config.zero_speed_band)),
+                      config.control.current_limit);
+}
+
+std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
+                                           const NominalModel& model) {
+  const std::string& kind = config.controller;
+  const double ts = config.control.sample_time;
+  if (kind == "anftsm") return std::make_unique<AnftsmController>(config.anftsm, model, ts);
+  if (kind == "smc") return std::make_unique<SlidingModeController>(config.smc, model);
+  if (kind == "tsm") return std::make_unique<TerminalSlidingModeController>(config.tsm, model);
+  if (kind == "ntsm") {
+    return std::make_unique<NonsingularTerminalSlidingModeController>(config.ntsm, model);
+  }
+  if (kind == "pid") return std::make_unique<PidController>(config.pid, model, ts);
+  throw std::invalid_argument("controller.kind must be one of anftsm, smc, tsm, ntsm, pid, "
+                              "while '" + kind + "' was given");
+}
+
+SimulationResult Simulate(const SimulationConfig& config) {
+  const Manipulator plant = MakePlant(config);
+  const NominalModel nominal = MakeNominalModel(config);
+  const std::unique_ptr<Controller> controller = MakeController(config, nominal);
+  const Disturbance disturbance(config.disturbance, config.scenario.seed);
+  const Simulator simulator(plant, disturbance, config.reference, config.control);
+  // A different stream from the disturbance's, so turning one on does not change the other.
+  Encoder encoder(config.sensor, config.control.sample_time, config.scenario.seed + 1);
+  RequireFinite("scenario.initial_angle", config.scenario.initial_angle);
+  RequireFinite("scenario.initial_speed", config.scenario.initial_speed);
+  RequireAbove("scenario.duration", config.scenario.duration, 0.0);
+
+  SimulationResult result;
+  result.trajectory = simulator.Run(
+      *controller, encoder, {config.scenario.initial_angle, config.scenario.initial_speed},
+      config.scenario.duration);
+  result.metrics = ComputeMetrics(result.trajectory, config.metrics);
+  result.inertia = plant.Inertia();
+  result.nominal_inertia = nominal.model().Inertia();
+  return result;
+}
+
+nlohmann::json SimulationResultToJson(const SimulationConfig& config,
+                                      const SimulationResult& result) {
+  const Metrics& m = result.metrics;
+  nlohmann::json metrics = {
+      {"convergence_time", m.convergence_time ? nlohmann::json(*m.convergence_time) : nullptr},
+      {"tolerance", config.metrics.tolerance},
+      {"iae", m.iae},
+      {"ise", m.ise},
+      {"itae", m.itae},
+      {"steady_rms_error", m.steady_rms_error},
+      {"max_abs_current", m.max_abs_current},
+      {"chattering", m.chattering},
+      {"final_uncertainty_estimate", m.final_uncertainty_estimate},
+  };
+  nlohmann::json units = {{"convergence_time", "s"}, {"tolerance", "rad"},
+                          {"iae", "rad*s"},          {"ise", "rad^2*s"},
+                          {"itae", "rad*s^2"},       {"steady_rms_error", "rad"},
+                          {"max_abs_current", "A"},  {"chattering", "A/s"},
+                          {"final_uncertainty_estimate", "rad/s^2"}};
+  return {{"controller", config.controller},
+          {"metrics", metrics},
+          {"units", units},
+          {"plant", {{"inertia", result.inertia}, {"nominal_inertia", result.nominal_inertia}}},
+          {"samples", result.trajectory.size()},
+          {"config", ConfigToJson(config)}};
+}
+
+}  // namespace frictune

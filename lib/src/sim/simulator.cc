@@ -1,0 +1,96 @@
+#include "frictune/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "frictune/sim/rk4.h"
+#include "frictune/validation.h"
+
+namespace frictune {
+namespace {
+
+// RK4's stability interval on the negative real axis is about [-2.785, 0]; 2 leaves a
+// margin for the friction's stiction slope, the stiffest part of the plant.
+constexpr double kRk4StableStep = 2.0;
+
+}  // namespace
+
+Simulator::Simulator(const Manipulator& plant, const Disturbance& disturbance,
+                     const ReferenceSettings& reference, const DigitalControlSettings& settings)
+    : plant_(plant), disturbance_(disturbance), reference_(reference), settings_(settings) {
+  RequireAbove("control.sample_time", settings.sample_time, 0.0);
+  if (settings.substeps < 1) {
+    throw std::invalid_argument("control.substeps must be >= 1, while " +
+                                std::to_string(settings.substeps) + " was given");
+  }
+  RequireAbove("drive.current_limit", settings.current_limit, 0.0);
+  reference.Validate();
+  const double step = settings.sample_time / settings.substeps;
+  const double stiffness = step * plant.friction().StictionSlope() / plant.Inertia();
+  if (stiffness > kRk4StableStep) {
+    std::ostringstream message;
+    message << "control.substeps = " << settings.substeps << " gives an RK4 step of " << step
+            << " s, too long for the friction's stiction slope (h * slope / J = " << stiffness
+            << " > " << kRk4StableStep
+            << "): raise control.substeps or friction.zero_speed_band";
+    throw std::invalid_argument(message.str());
+  }
+}
+
+Simulator::State Simulator::Derivative(double time, const State& state, double current) const {
+  return {state[1],
+          plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time))};
+}
+
+Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
+                          double duration) const {
+  RequireAbove("control.duration", duration, 0.0);
+  const double ts = settings_.sample_time;
+  const long periods = std::max(1L, std::lround(duration / ts));
+  const double h = ts / settings_.substeps;
+  auto derivative = [this](double current) {
+    return [this, current](double t, const State& x) { return Derivative(t, x, current); };
+  };
+
+  Trajectory trajectory;
+  trajectory.reserve(periods + 1);
+  State state = initial;
+  for (long k = 0; k <= periods; ++k) {
+    const double t = k * ts;
+    const ReferenceSample reference = reference_.At(t);
+    const Encoder::Reading reading = encoder.Read(state[0], state[1]);
+    ControllerInput input;
+    input.angle = reading.angle;
+    input.speed = reading.speed;
+    input.reference_angle = reference.angle;
+    input.reference_speed = reference.speed;
+    input.reference_acceleration = reference.acceleration;
+    const ControllerOutput command = controller.Update(input);
+    const double current =
+        std::clamp(command.current, -settings_.current_limit, settings_.current_limit);
+
+    TrajectorySample sample;
+    sample.time = t;
+    sample.reference = reference.angle;
+    sample.angle = state[0];
+    sample.error = state[0] - reference.angle;
+    sample.sliding_variable = command.sliding_variable;
+    sample.current = current;
+    sample.uncertainty_estimate = command.uncertainty_estimate;
+    sample.motor_torque = plant_.TorquePerAmpere() * current;
+    sample.equilibrator_torque = plant_.EquilibratorTorque(state[0]);
+    sample.gravity_torque = plant_.GravityTorque(state[0]);
+    sample.friction_torque = plant_.FrictionTorque(state[1]);
+    sample.disturbance_torque = disturbance_.Torque(t);
+    trajectory.push_back(sample);
+    if (k == periods) break;
+
+    const auto f = derivative(current);
+    for (int i = 0; i < settings_.substeps; ++i) state = Rk4Step<2>(f, t + i * h, state, h);
+  }
+  return trajectory;
+}
+
+}  // namespace frictune

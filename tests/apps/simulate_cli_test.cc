@@ -1,0 +1,83 @@
+// End-to-end tests of frictune simulate: exit codes, messages, JSON and CSV outputs.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/run_frictune.h"
+#include "test_paths.h"
+
+namespace frictune {
+namespace {
+
+using testing::CommandResult;
+
+CommandResult Simulate(const std::string& arguments) {
+  return testing::Frictune("simulate " + arguments);
+}
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("frictune_simulate_" + name)).string();
+}
+
+TEST(SimulateCli, HelpTeachesWithAnExample) {
+  const CommandResult help = Simulate("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("Example"), std::string::npos);
+  EXPECT_NE(help.output.find("--controller"), std::string::npos);
+}
+
+TEST(SimulateCli, WritesTheContractsJsonKeysAndTheTimeSeries) {
+  const std::string json_path = TempPath("run.json"), csv_path = TempPath("run.csv");
+  const CommandResult run = Simulate("--config " + testing::SourcePath("data/picking_manipulator.json") +
+                                     " --load 1.5 --duration 2 --json " + json_path + " --csv " + csv_path);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("convergence time"), std::string::npos);
+  std::ifstream json_file(json_path);
+  const nlohmann::json json = nlohmann::json::parse(json_file);
+  for (const char* key : {"convergence_time", "iae", "max_abs_current", "chattering"}) {
+    EXPECT_TRUE(json["metrics"].contains(key)) << key;
+  }
+  EXPECT_EQ(json["config"]["plant"]["payload"], 1.5);
+  std::ifstream csv(csv_path);
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,x_d,x,e,s,current,u_hat,", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 2001);  // 2 s at 1 kHz, both ends
+  std::filesystem::remove(json_path);
+  std::filesystem::remove(csv_path);
+}
+
+TEST(SimulateCli, BadValueFailsWithOneLineNamingTheKeyAndLeavesNoFile) {
+  const std::string json_path = TempPath("bad.json");
+  std::filesystem::remove(json_path);
+  const CommandResult run = Simulate("--set plant.rotor_inertia=-1 --json " + json_path);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.output, "error: plant.rotor_inertia must be >= 0, while -1 was given\n");
+  EXPECT_FALSE(std::filesystem::exists(json_path));
+}
+
+TEST(SimulateCli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(Simulate("--controller lqr").exit_code, 2);
+  EXPECT_EQ(Simulate("--reference ramp").exit_code, 2);
+}
+
+TEST(SimulateCli, SeedChangesOnlyNoisyRuns) {
+  const std::string a = TempPath("a.json"), b = TempPath("b.json");
+  ASSERT_EQ(Simulate("--disturbance noise --duration 1 --seed 1 --json " + a).exit_code, 0);
+  ASSERT_EQ(Simulate("--disturbance noise --duration 1 --seed 2 --json " + b).exit_code, 0);
+  std::ifstream fa(a), fb(b);
+  const nlohmann::json ja = nlohmann::json::parse(fa), jb = nlohmann::json::parse(fb);
+  EXPECT_NE(ja["metrics"]["iae"], jb["metrics"]["iae"]);
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+}  // namespace
+}  // namespace frictune

@@ -1,0 +1,92 @@
+#include "frictune/sim/config.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "frictune/report/fit_json.h"
+#include "frictune/sim/simulation.h"
+#include "test_paths.h"
+
+namespace frictune {
+namespace {
+
+// Runs `change` on a default configuration and returns the message Simulate throws.
+template <typename Change>
+std::string Rejection(Change change) {
+  SimulationConfig config;
+  config.scenario.duration = 0.01;
+  change(config);
+  try {
+    Simulate(config);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "accepted";
+}
+
+TEST(Config, TheDataFileHoldsExactlyTheBuiltInDefaults) {
+  SimulationConfig from_file;
+  const std::string path = testing::SourcePath("data/picking_manipulator.json");
+  ApplyConfigJson(ReadJsonFile(path), path, &from_file);
+  EXPECT_EQ(ConfigToJson(from_file), ConfigToJson(SimulationConfig{}));
+  // ... and documents every key.
+  const nlohmann::json file = ReadJsonFile(path);
+  for (const auto& [section, keys] : ConfigToJson(SimulationConfig{}).items()) {
+    for (const auto& [key, value] : keys.items()) {
+      ASSERT_TRUE(file.contains(section) && file[section].contains(key)) << section << "." << key;
+      EXPECT_FALSE(file[section][key].value("note", "").empty()) << section << "." << key;
+      EXPECT_FALSE(file[section][key].value("unit", "").empty()) << section << "." << key;
+    }
+  }
+}
+
+TEST(Config, BadValuesAreRejectedNamingTheKeyAndTheValue) {
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { c.plant.arm_inertia = -0.05; }),
+            "plant.arm_inertia must be >= 0, while -0.05 was given");
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { c.control.sample_time = 0.0; }),
+            "control.sample_time must be > 0, while 0 was given");
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { ApplyConfigOverride("plant.arm_mass=nan", &c); }),
+            "plant.arm_mass must be >= 0, while nan was given");
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { c.control.substeps = 0; }),
+            "control.substeps must be >= 1, while 0 was given");
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { c.controller = "lqr"; }),
+            "controller.kind must be one of anftsm, smc, tsm, ntsm, pid, while 'lqr' was given");
+}
+
+TEST(Config, TooLongASubstepForTheStictionSlopeIsRejected) {
+  const std::string message = Rejection([](SimulationConfig& c) {
+    c.control.substeps = 1;
+    c.control.sample_time = 0.01;
+  });
+  EXPECT_NE(message.find("control.substeps = 1"), std::string::npos) << message;
+}
+
+TEST(Config, OverridesAndFilesRejectUnknownKeysAndWrongTypes) {
+  SimulationConfig config;
+  EXPECT_THROW(ApplyConfigOverride("plant.inertia=0.05", &config), std::invalid_argument);
+  try {
+    ApplyConfigOverride("plant.payload=heavy", &config);
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "plant.payload must be a number, while 'heavy' was given");
+  }
+  ApplyConfigOverride("plant.payload=1.5", &config);
+  EXPECT_EQ(config.plant.payload, 1.5);
+  ApplyConfigOverride("anftsm.switching=sgn", &config);
+  EXPECT_EQ(config.anftsm.switching.kind, SwitchingFunction::Kind::kSign);
+
+  const nlohmann::json unknown = {{"plant", {{"mass_of_moon", 7.3e22}}}};
+  try {
+    ApplyConfigJson(unknown, "my.json", &config);
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("my.json: unknown key 'plant.mass_of_moon'"), std::string::npos);
+  }
+  const nlohmann::json wrong = {{"control", {{"substeps", {{"value", 2.5}}}}}};
+  EXPECT_THROW(ApplyConfigJson(wrong, "my.json", &config), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace frictune
