@@ -1,6 +1,5 @@
 #include "frictune/sim/config.h"
 
-#include <cerrno>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -54,7 +53,6 @@ nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& t
       std::holds_alternative<Kind*>(field.target)) {
     return text;
   }
-  errno = 0;
   char* end = nullptr;
   const double number = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') RejectType(field.key, "a number", "'" + text + "'");

@@ -75,7 +75,6 @@ SimulationResult Simulate(const SimulationConfig& config) {
   Encoder encoder(config.sensor, config.control.sample_time, config.scenario.seed + 1);
   RequireFinite("scenario.initial_angle", config.scenario.initial_angle);
   RequireFinite("scenario.initial_speed", config.scenario.initial_speed);
-  RequireAbove("scenario.duration", config.scenario.duration, 0.0);
 
   SimulationResult result;
   result.trajectory = simulator.Run(

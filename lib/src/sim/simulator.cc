@@ -46,7 +46,7 @@ Simulator::State Simulator::Derivative(double time, const State& state, double c
 
 Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
                           double duration) const {
-  RequireAbove("control.duration", duration, 0.0);
+  RequireAbove("scenario.duration", duration, 0.0);
   const double ts = settings_.sample_time;
   const long periods = std::max(1L, std::lround(duration / ts));
   const double h = ts / settings_.substeps;
