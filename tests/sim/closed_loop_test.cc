@@ -59,6 +59,19 @@ TEST(ClosedLoop, UncertaintyEstimateIsNonDecreasingAndBounded) {
   EXPECT_GT(previous, 0.0);
 }
 
+// Without the projection doing the work: with the payload known, the state settles
+// inside the dead zone and U-hat stops, far below the bound, for the rest of a 60 s run.
+TEST(ClosedLoop, DeadZoneFreezesTheEstimateOnceTheErrorIsSmall) {
+  SimulationConfig config = Paper(0.5);
+  config.nominal_payload = 0.5;
+  config.scenario.duration = 60.0;
+  const SimulationResult result = Simulate(config);
+  const double at_10s = result.trajectory[10000].uncertainty_estimate;
+  EXPECT_GT(at_10s, 0.0);
+  EXPECT_LT(at_10s, 0.8 * config.anftsm.estimate_limit);
+  EXPECT_EQ(result.trajectory.back().uncertainty_estimate, at_10s);
+}
+
 // Figures 10-11: at 1.0 kg and the same 3 A limit, ANFTSM tracks better and sooner.
 TEST(ClosedLoop, AnftsmBeatsConventionalSlidingModeAtOneKilogram) {
   const SimulationResult anftsm = Simulate(Paper(1.0, "anftsm"));
