@@ -33,7 +33,8 @@ TEST(Config, TheDataFileHoldsExactlyTheBuiltInDefaults) {
   EXPECT_EQ(ConfigToJson(from_file), ConfigToJson(SimulationConfig{}));
   // ... and documents every key.
   const nlohmann::json file = ReadJsonFile(path);
-  for (const auto& [section, keys] : ConfigToJson(SimulationConfig{}).items()) {
+  const nlohmann::json defaults = ConfigToJson(SimulationConfig{});
+  for (const auto& [section, keys] : defaults.items()) {
     for (const auto& [key, value] : keys.items()) {
       ASSERT_TRUE(file.contains(section) && file[section].contains(key)) << section << "." << key;
       EXPECT_FALSE(file[section][key].value("note", "").empty()) << section << "." << key;
