@@ -7,6 +7,7 @@ function(frictune_add_benchmark name)
   target_compile_definitions(${name} PRIVATE FRICTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
+frictune_add_benchmark(simulate_benchmark simulate_benchmark.cc)
 
 frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
 
