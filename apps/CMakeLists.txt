@@ -1,3 +1,4 @@
-add_executable(frictune_cli main.cc command.cc identify_command.cc generate_command.cc)
+add_executable(frictune_cli main.cc command.cc identify_command.cc compare_command.cc
+                            identifier_options.cc generate_command.cc)
 set_target_properties(frictune_cli PROPERTIES OUTPUT_NAME frictune)
 target_link_libraries(frictune_cli PRIVATE frictune::frictune CLI11::CLI11)

@@ -12,6 +12,7 @@ namespace frictune::cli {
 using Runner = std::function<int()>;
 
 void AddIdentifyCommand(CLI::App& app, Runner* runner);
+void AddCompareCommand(CLI::App& app, Runner* runner);
 void AddGenerateCommand(CLI::App& app, Runner* runner);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 
   frictune::cli::Runner runner;
   frictune::cli::AddIdentifyCommand(app, &runner);
+  frictune::cli::AddCompareCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
 
   try {

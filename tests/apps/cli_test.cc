@@ -140,6 +140,83 @@ TEST_F(Cli, HelpTeachesAndExitsZero) {
   EXPECT_NE(run.output.find("Example"), std::string::npos);
 }
 
+TEST_F(Cli, IdentifyWithEachMethodPrintsUncertaintyAndTheSolverSummary) {
+  const CommandResult separable = Frictune("identify " + testing::Table2SweepPath() +
+                                           " --method separable --json " + Path("s.json"));
+  ASSERT_EQ(separable.exit_code, 0) << separable.output;
+  EXPECT_NE(separable.output.find("95 % interval"), std::string::npos);
+  EXPECT_NE(separable.output.find("0.0181876"), std::string::npos);  // the optimum J_e
+  std::ifstream file(Path("s.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_EQ(json.at("method"), "separable");
+  EXPECT_TRUE(json.at("uncertainty").at("parameters").at("vs_pos").at("well_identified").get<bool>());
+
+  const CommandResult ceres = Frictune("identify " + testing::Table2SweepPath() +
+                                       " --method ga+ceres --generations 300 --threads 1");
+  ASSERT_EQ(ceres.exit_code, 0) << ceres.output;
+  EXPECT_NE(ceres.output.find("stage ceres: CONVERGENCE"), std::string::npos) << ceres.output;
+  const CommandResult nlopt = Frictune("identify " + testing::Table2SweepPath() +
+                                       " --method nlopt:LD_LBFGS");
+  ASSERT_EQ(nlopt.exit_code, 0) << nlopt.output;
+  EXPECT_NE(nlopt.output.find("0.0181876"), std::string::npos) << nlopt.output;
+}
+
+TEST_F(Cli, BadMethodsAreUsageErrorsNamingTheProblem) {
+  const CommandResult unknown = Frictune("identify " + testing::Table2SweepPath() + " --method simplex");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown method 'simplex'"), std::string::npos) << unknown.output;
+  const CommandResult algorithm = Frictune("compare " + testing::Table2SweepPath() +
+                                           " --methods separable,nlopt:LN_NOPE");
+  EXPECT_EQ(algorithm.exit_code, 2);
+  EXPECT_NE(algorithm.output.find("LN_NOPE"), std::string::npos) << algorithm.output;
+  const CommandResult loss = Frictune("identify " + testing::Table2SweepPath() +
+                                      " --method separable --loss huber");
+  EXPECT_EQ(loss.exit_code, 2);
+  EXPECT_NE(loss.output.find("needs a ceres stage"), std::string::npos) << loss.output;
+}
+
+TEST_F(Cli, CompareTabulatesEveryMethodAndWritesFits) {
+  const CommandResult run = Frictune("compare " + testing::Table2SweepPath() +
+                                     " --generations 300 --threads 1 --seed 4 --json " +
+                                     Path("c.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* method : {"ga", "ga+ceres", "ceres", "nlopt:LN_BOBYQA", "separable"}) {
+    EXPECT_NE(run.output.find(method), std::string::npos) << method;
+  }
+  EXPECT_NE(run.output.find("J_e above best"), std::string::npos);
+  std::ifstream file(Path("c.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  ASSERT_EQ(json.at("fits").size(), 5u);
+  const double best = json.at("fits").at(4).at("cost").get<double>();  // separable
+  EXPECT_NEAR(best, 0.018188, 5e-7);
+  for (const auto& fit : json.at("fits")) {
+    for (const char* key : {"method", "params", "cost", "rms", "evaluations", "seconds"}) {
+      EXPECT_TRUE(fit.contains(key)) << key;
+    }
+    EXPECT_GE(fit.at("cost").get<double>(), best * (1.0 - 1e-9)) << fit.at("method");
+  }
+  EXPECT_EQ(json.at("fits").at(0).at("evaluations").get<long>(), 300L * 300L);
+}
+
+TEST_F(Cli, CompareRunsOnEveryMeasuredSweep) {
+  for (const char* drive : {"drive1", "drive2", "drive3"}) {
+    const CommandResult run = Frictune(
+        "compare " + testing::SourcePath(std::string("data/measured/rvimlab_tro2021_") + drive +
+                                         "_steady_state.csv") +
+        " --methods separable,ceres,nlopt:LN_SBPLX,ga+ceres --generations 200 --threads 1");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("best"), std::string::npos);
+    EXPECT_NE(run.output.find("sigma_neg [N*m*s/rad]"), std::string::npos);
+  }
+}
+
+TEST_F(Cli, CompareHelpTeachesWithAnExample) {
+  const CommandResult run = Frictune("compare --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--methods"), std::string::npos);
+  EXPECT_NE(run.output.find("Example"), std::string::npos);
+}
+
 TEST_F(Cli, JsonIsNotWrittenWhenTheRunFails) {
   const CommandResult run = Frictune("identify " + Write("bad.csv", "speed\n1\n") + " --json " + Path("out.json"));
   EXPECT_EQ(run.exit_code, 1);

@@ -1,1 +1,1 @@
-target_sources(frictune_tests PRIVATE fit_json_test.cc output_file_test.cc)
+target_sources(frictune_tests PRIVATE fit_json_test.cc output_file_test.cc comparison_report_test.cc)

@@ -26,6 +26,34 @@ TEST(FitJson, HasTheContractKeysAndNullForUnidentifiedParameters) {
   EXPECT_EQ(json.at("units").at("sigma_pos"), "N*m*s/rad");
 }
 
+TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
+  Fit fit;
+  fit.identified.fill(true);
+  FitStage stage;
+  stage.method = "ceres";
+  stage.termination = "CONVERGENCE";
+  stage.initial_cost = 2.0;
+  stage.final_cost = 1.0;
+  fit.stages.push_back(stage);
+  FitUncertainty uncertainty;
+  uncertainty.degrees_of_freedom = 92;
+  uncertainty.parameters[0].well_identified = true;
+  uncertainty.parameters[0].standard_error = 0.1;
+  uncertainty.parameters[0].lower = 6.9;
+  uncertainty.parameters[0].upper = 7.3;
+  uncertainty.parameters[1].reason = "on its lower bound 0";
+  fit.uncertainty = uncertainty;
+  const nlohmann::json json = FitToJson(fit);
+  EXPECT_EQ(json.at("stages").at(0).at("termination"), "CONVERGENCE");
+  EXPECT_DOUBLE_EQ(json.at("stages").at(0).at("initial_cost").get<double>(), 2.0);
+  const nlohmann::json& parameters = json.at("uncertainty").at("parameters");
+  EXPECT_DOUBLE_EQ(parameters.at("Fc_pos").at("ci95").at(1).get<double>(), 7.3);
+  EXPECT_TRUE(parameters.at("Fs_pos").at("ci95").is_null());
+  EXPECT_TRUE(parameters.at("Fs_pos").at("standard_error").is_null());
+  EXPECT_EQ(parameters.at("Fs_pos").at("reason"), "on its lower bound 0");
+  EXPECT_FALSE(FitToJson(Fit{}).contains("uncertainty"));
+}
+
 TEST(FitJson, ParametersRoundTripFromAnIdentifyObjectOrAPlainOne) {
   Fit fit;
   fit.params = StribeckParameters::PaperTable2();

@@ -31,12 +31,16 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
   fit.params[2] = std::exp(fit.params[2]);
   fit.params[6] = std::exp(fit.params[6]);
   fit.bounds = problem.bounds;
-  fit.evaluations = result.evaluations;
-  fit.iterations = result.iterations;
-  fit.seconds = result.seconds;
-  fit.termination = result.termination;
   fit.cost_history = result.best_cost_history;
   ScoreFit(*problem.data, &fit);
+  FitStage stage;
+  stage.method = Name();
+  stage.termination = result.termination;
+  stage.iterations = result.iterations;
+  stage.evaluations = result.evaluations;
+  stage.seconds = result.seconds;
+  stage.final_cost = fit.cost;
+  RecordStage(stage, &fit);
   return fit;
 }
 

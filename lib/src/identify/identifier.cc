@@ -59,4 +59,12 @@ void ScoreFit(const Measurements& data, Fit* fit) {
   }
 }
 
+void RecordStage(const FitStage& stage, Fit* fit) {
+  fit->evaluations = stage.evaluations;
+  fit->iterations = stage.iterations;
+  fit->seconds = stage.seconds;
+  fit->termination = stage.termination + (stage.message.empty() ? "" : ": " + stage.message);
+  fit->stages.push_back(stage);
+}
+
 }  // namespace frictune

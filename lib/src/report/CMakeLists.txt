@@ -1,1 +1,1 @@
-target_sources(frictune PRIVATE output_file.cc fit_json.cc fit_table.cc)
+target_sources(frictune PRIVATE output_file.cc fit_json.cc fit_table.cc comparison_report.cc)

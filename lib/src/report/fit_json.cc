@@ -5,6 +5,50 @@
 #include <stdexcept>
 
 namespace frictune {
+namespace {
+
+// NaN (a value the method did not produce) as null.
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json StagesToJson(const std::vector<FitStage>& stages) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& stage : stages) {
+    list.push_back({{"method", stage.method},
+                    {"termination", stage.termination},
+                    {"message", stage.message},
+                    {"iterations", stage.iterations},
+                    {"evaluations", stage.evaluations},
+                    {"seconds", stage.seconds},
+                    {"objective", stage.objective},
+                    {"initial_cost", Number(stage.initial_cost)},
+                    {"final_cost", Number(stage.final_cost)}});
+  }
+  return list;
+}
+
+nlohmann::json UncertaintyToJson(const FitUncertainty& uncertainty) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+    const ParameterUncertainty& u = uncertainty.parameters[i];
+    nlohmann::json entry = {{"well_identified", u.well_identified},
+                            {"standard_error", Number(u.standard_error)}};
+    if (u.well_identified) {
+      entry["ci95"] = {u.lower, u.upper};
+    } else {
+      entry["ci95"] = nullptr;
+      entry["reason"] = u.reason;
+    }
+    parameters[StribeckParameters::Names()[i]] = entry;
+  }
+  return {{"residual_variance", uncertainty.residual_variance},
+          {"degrees_of_freedom", uncertainty.degrees_of_freedom},
+          {"t_quantile", uncertainty.t_quantile},
+          {"parameters", parameters}};
+}
+
+}  // namespace
 
 nlohmann::json FitToJson(const Fit& fit) {
   nlohmann::json params = nlohmann::json::object();
@@ -23,7 +67,9 @@ nlohmann::json FitToJson(const Fit& fit) {
       {"units", units},            {"bounds", bounds},
       {"samples", fit.samples},    {"iterations", fit.iterations},
       {"termination", fit.termination}, {"notes", fit.notes},
+      {"stages", StagesToJson(fit.stages)},
   };
+  if (fit.uncertainty) json["uncertainty"] = UncertaintyToJson(*fit.uncertainty);
   return json;
 }
 

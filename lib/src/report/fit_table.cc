@@ -1,28 +1,70 @@
 #include "frictune/report/fit_table.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 namespace frictune {
+namespace {
+
+// "ceres (CONVERGENCE: ..., 7 iterations, 40 evaluations, J_e 0.5 -> 0.0182, 0.4 ms)"
+std::string FormatStage(const FitStage& stage) {
+  std::ostringstream out;
+  out << stage.method << ": " << stage.termination;
+  if (!stage.message.empty()) out << " (" << stage.message << ")";
+  out << "; ";
+  if (stage.iterations > 0) out << stage.iterations << " iterations, ";
+  out << stage.evaluations << " evaluations";
+  if (std::isfinite(stage.final_cost)) {
+    out << ", " << stage.objective << ' ';
+    if (std::isfinite(stage.initial_cost)) out << stage.initial_cost << " -> ";
+    out << stage.final_cost;
+  }
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, ", %.3g s", stage.seconds);
+  return out.str() + seconds;
+}
+
+}  // namespace
 
 std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   std::ostringstream out;
-  char line[160];
-  std::snprintf(line, sizeof line, "%-10s %14s  %-10s %12s %12s\n", "parameter", "value", "unit",
+  char line[200];
+  const bool uncertain = fit.uncertainty.has_value();
+  std::snprintf(line, sizeof line, "%-10s %14s  %-10s %12s %12s", "parameter", "value", "unit",
                 "lower", "upper");
   out << line;
+  if (uncertain) {
+    std::snprintf(line, sizeof line, " %11s  %s", "std error", "95 % interval");
+    out << line;
+  }
+  out << '\n';
+  std::vector<std::string> poorly_identified;
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
     const char* name = StribeckParameters::Names()[i].c_str();
     const char* unit = StribeckParameters::Units()[i].c_str();
-    if (fit.identified[i]) {
-      std::snprintf(line, sizeof line, "%-10s %14.6g  %-10s %12.4g %12.4g\n", name,
-                    fit.params[i], unit, fit.bounds.lower[i], fit.bounds.upper[i]);
-    } else {
-      std::snprintf(line, sizeof line, "%-10s %14s  %-10s %12s %12s\n", name, "(no data)", unit,
-                    "", "");
+    if (!fit.identified[i]) {
+      std::snprintf(line, sizeof line, "%-10s %14s  %-10s\n", name, "(no data)", unit);
+      out << line;
+      continue;
     }
+    std::snprintf(line, sizeof line, "%-10s %14.6g  %-10s %12.4g %12.4g", name, fit.params[i],
+                  unit, fit.bounds.lower[i], fit.bounds.upper[i]);
     out << line;
+    if (uncertain) {
+      const ParameterUncertainty& u = fit.uncertainty->parameters[i];
+      if (u.well_identified) {
+        std::snprintf(line, sizeof line, " %11.3g  [%.6g, %.6g]", u.standard_error, u.lower,
+                      u.upper);
+      } else {
+        std::snprintf(line, sizeof line, " %11s  poorly identified (below)", "-");
+        poorly_identified.push_back(std::string(name) + ": " + u.reason);
+      }
+      out << line;
+    }
+    out << '\n';
   }
+  for (const auto& reason : poorly_identified) out << "poorly identified: " << reason << '\n';
   out << '\n';
   std::snprintf(line, sizeof line, "%-22s %.6g N^2*m^2\n", "J_e (eq. 29)", fit.cost);
   out << line;
@@ -30,6 +72,12 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   std::snprintf(line, sizeof line, "%-22s %.6g N*m (%.2f %% of mean |torque|)\n", "RMS residual",
                 fit.rms, share);
   out << line;
+  if (uncertain) {
+    std::snprintf(line, sizeof line, "%-22s s^2 = %.4g N^2*m^2, %d degrees of freedom, t = %.4g\n",
+                  "residual variance", fit.uncertainty->residual_variance,
+                  fit.uncertainty->degrees_of_freedom, fit.uncertainty->t_quantile);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "%-22s %lld\n", "evaluations",
                 static_cast<long long>(fit.evaluations));
   out << line;
@@ -37,6 +85,9 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   out << line;
   std::snprintf(line, sizeof line, "%-22s %s\n", "termination", fit.termination.c_str());
   out << line;
+  if (fit.stages.size() > 1 || (fit.stages.size() == 1 && fit.stages[0].method != "ga")) {
+    for (const auto& stage : fit.stages) out << "stage " << FormatStage(stage) << '\n';
+  }
   for (const auto& note : fit.notes) out << "note: " << note << '\n';
   return out.str();
 }

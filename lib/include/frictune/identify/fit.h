@@ -2,13 +2,32 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "frictune/friction/stribeck.h"
 #include "frictune/identify/bounds.h"
+#include "frictune/identify/uncertainty.h"
 
 namespace frictune {
+
+// What one method of a pipeline (e.g. the ceres of ga+ceres) did, as the method itself
+// reports it: for Ceres its Solver::Summary, for NLopt its result code.
+struct FitStage {
+  std::string method;            // e.g. "ga", "ceres", "nlopt:LN_BOBYQA"
+  std::string termination;       // short outcome, e.g. "CONVERGENCE", "XTOL_REACHED"
+  std::string message;           // the method's own explanation, may be empty
+  int iterations = 0;
+  std::int64_t evaluations = 0;  // passes over the data (cost, or cost and derivatives)
+  double seconds = 0.0;
+  // The objective the method minimised and its value before and after; "J_e" unless a
+  // robust loss replaced it (then 1/2 sum rho(e_I^2), e.g. "huber(0.1)").
+  std::string objective = "J_e";
+  double initial_cost = std::numeric_limits<double>::quiet_NaN();  // NaN: no start point
+  double final_cost = std::numeric_limits<double>::quiet_NaN();
+};
 
 // The outcome of one identification: the parameters, how well they fit, and what the
 // method did to get them.
@@ -27,6 +46,8 @@ struct Fit {
   std::string termination;          // why the method stopped, in words
   std::vector<double> cost_history; // best J_e after each iteration, where recorded
   std::vector<std::string> notes;   // warnings about the fit, one sentence each
+  std::vector<FitStage> stages;     // one per method of the pipeline, in order
+  std::optional<FitUncertainty> uncertainty;  // where the method estimated it
 };
 
 }  // namespace frictune

@@ -38,4 +38,8 @@ BranchCoverage CheckIdentifiable(const Measurements& data, std::vector<std::stri
 // Fills the cost, RMS, sample count and identified flags of `fit` from its parameters.
 void ScoreFit(const Measurements& data, Fit* fit);
 
+// Appends `stage` to the fit's stages and takes the fit's evaluations, iterations, seconds
+// and termination ("TERMINATION: message") from it: what one identifier reports.
+void RecordStage(const FitStage& stage, Fit* fit);
+
 }  // namespace frictune

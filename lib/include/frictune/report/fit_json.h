@@ -11,7 +11,10 @@ namespace frictune {
 
 // The identify JSON object of the contract: method, params (name -> value, null for an
 // unidentified parameter), cost, rms, evaluations, seconds; and more: units, bounds,
-// samples, iterations, termination, notes.
+// samples, iterations, termination, notes, stages (one object per method of a pipeline)
+// and, where estimated, uncertainty (residual_variance, degrees_of_freedom, t_quantile,
+// and per parameter standard_error, ci95 [lower, upper] or null, well_identified and the
+// reason when it is not).
 nlohmann::json FitToJson(const Fit& fit);
 
 // Reads Stribeck parameters from an identify JSON object (its `params`) or from a plain

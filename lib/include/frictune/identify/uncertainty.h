@@ -1,0 +1,50 @@
+#pragma once
+
+#include <array>
+#include <limits>
+#include <string>
+
+#include "frictune/data/measurements.h"
+#include "frictune/friction/stribeck.h"
+#include "frictune/identify/bounds.h"
+
+namespace frictune {
+
+// How sure one fitted parameter is: its standard error and 95 % interval from the
+// linearised least-squares covariance at the optimum, or, when that would mislead, the
+// reason in words.
+struct ParameterUncertainty {
+  bool well_identified = false;
+  double standard_error = std::numeric_limits<double>::quiet_NaN();  // unit of the parameter
+  double lower = std::numeric_limits<double>::quiet_NaN();           // 95 % interval
+  double upper = std::numeric_limits<double>::quiet_NaN();
+  std::string reason;  // why the parameter is poorly identified; empty when well identified
+};
+
+struct FitUncertainty {
+  // s^2 = 2 J_e / (N - p), p the free parameters: the noise variance of e_I [N^2*m^2].
+  double residual_variance = 0.0;
+  int degrees_of_freedom = 0;  // N - p
+  double t_quantile = 0.0;     // Student t, 97.5 % quantile at N - p degrees of freedom
+  std::array<ParameterUncertainty, StribeckParameters::kSize> parameters;
+};
+
+// Uncertainty of `params`, a least-squares optimum of J_e (eq. 29) on `data` inside
+// `bounds`. The covariance is s^2 (J^T J)^-1, J the Jacobian of e_I (eq. 28) by automatic
+// differentiation, computed per branch with Ceres (the branches share no parameter, so
+// J^T J is block diagonal). A parameter is flagged poorly identified, with the reason, when
+//   - its branch has no data (it is not fitted at all);
+//   - it sits on a bound of the box (the optimum is constrained there; it is then held
+//     fixed and the others' covariance is conditional on it);
+//   - its branch has no more distinct speeds than free parameters (an exact fit that no
+//     sample checks);
+//   - J^T J of its branch is rank deficient (reciprocal condition number below 1e-14),
+//     naming the parameters that trade off along the direction the data do not see;
+//   - its 95 % interval is wider than the value itself.
+// The interval is value +- t * standard error. The linearisation assumes Gaussian noise
+// of equal variance on every row and a model that fits: with gross outliers, s^2 and the
+// intervals grow.
+FitUncertainty EstimateUncertainty(const Measurements& data, const StribeckParameters& params,
+                                   const StribeckBounds& bounds);
+
+}  // namespace frictune

@@ -1,0 +1,147 @@
+#include "frictune/identify/ceres_identifier.h"
+
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "frictune/identify/initial_guess.h"
+#include "stribeck_residual.h"
+
+namespace frictune {
+namespace {
+
+std::unique_ptr<ceres::LossFunction> MakeLoss(CeresIdentifier::Loss loss, double scale) {
+  switch (loss) {
+    case CeresIdentifier::Loss::kNone:
+      return nullptr;
+    case CeresIdentifier::Loss::kHuber:
+      return std::make_unique<ceres::HuberLoss>(scale);
+    case CeresIdentifier::Loss::kCauchy:
+      return std::make_unique<ceres::CauchyLoss>(scale);
+  }
+  return nullptr;
+}
+
+void RequirePositive(const char* name, double value) {
+  if (!(value > 0.0)) {
+    std::ostringstream message;
+    message << "ceres " << name << " must be > 0, while a value of " << value
+            << " was detected";
+    throw std::invalid_argument(message.str());
+  }
+}
+
+}  // namespace
+
+CeresIdentifier::CeresIdentifier(Options options) : options_(options) {
+  if (options_.max_iterations < 1) {
+    throw std::invalid_argument("ceres max_iterations must be >= 1, while a value of " +
+                                std::to_string(options_.max_iterations) + " was detected");
+  }
+  RequirePositive("function_tolerance", options_.function_tolerance);
+  RequirePositive("gradient_tolerance", options_.gradient_tolerance);
+  RequirePositive("parameter_tolerance", options_.parameter_tolerance);
+  if (!(options_.loss_scale >= 0.0)) {
+    throw std::invalid_argument("ceres loss_scale must be >= 0 (0 = 1 % of max |torque|), "
+                                "while a value of " + std::to_string(options_.loss_scale) +
+                                " was detected");
+  }
+}
+
+Fit CeresIdentifier::Identify(const IdentifyProblem& problem) const {
+  problem.bounds.Validate();
+  const Measurements& data = *problem.data;
+  const StribeckParameters start = problem.start ? ClampToBounds(*problem.start, problem.bounds)
+                                                 : DataDerivedGuess(data, problem.bounds);
+  const double scale =
+      options_.loss_scale > 0.0 ? options_.loss_scale : 0.01 * data.MaxAbsTorque();
+  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(options_.loss, scale);
+
+  Fit fit;
+  fit.method = Name();
+  fit.params = start;
+  fit.bounds = problem.bounds;
+  ceres::Problem ceres_problem(internal::StribeckProblemOptions());
+  internal::AddStribeckResiduals(data, fit.params.data(), loss.get(), &ceres_problem);
+  for (double* block : {fit.params.data(), fit.params.data() + 4}) {
+    if (!ceres_problem.HasParameterBlock(block)) continue;
+    const int offset = static_cast<int>(block - fit.params.data());
+    for (int k = 0; k < 4; ++k) {
+      ceres_problem.SetParameterLowerBound(block, k, problem.bounds.lower[offset + k]);
+      ceres_problem.SetParameterUpperBound(block, k, problem.bounds.upper[offset + k]);
+    }
+  }
+
+  ceres::Solver::Options solver;
+  solver.trust_region_strategy_type = options_.trust_region == TrustRegion::kDogleg
+                                          ? ceres::DOGLEG
+                                          : ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options_.max_iterations;
+  solver.function_tolerance = options_.function_tolerance;
+  solver.gradient_tolerance = options_.gradient_tolerance;
+  solver.parameter_tolerance = options_.parameter_tolerance;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &ceres_problem, &summary);
+
+  FitStage stage;
+  stage.method = Name();
+  stage.termination = ceres::TerminationTypeToString(summary.termination_type);
+  stage.message = summary.message;
+  stage.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  stage.evaluations = summary.num_residual_evaluations + summary.num_jacobian_evaluations;
+  stage.seconds = summary.total_time_in_seconds;
+  if (loss) {
+    std::ostringstream objective;
+    objective << LossName(options_.loss) << '(' << scale << ')';
+    stage.objective = objective.str();
+  }
+  stage.initial_cost = summary.initial_cost;
+  stage.final_cost = summary.final_cost;
+
+  if (!loss) {
+    for (const auto& iteration : summary.iterations) {
+      if (iteration.step_is_successful) fit.cost_history.push_back(iteration.cost);
+    }
+  }
+  if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE) {
+    fit.notes.push_back("ceres failed: " + summary.message);
+  }
+  ScoreFit(data, &fit);
+  RecordStage(stage, &fit);
+  return fit;
+}
+
+CeresIdentifier::Loss ParseLoss(const std::string& name) {
+  if (name == "none") return CeresIdentifier::Loss::kNone;
+  if (name == "huber") return CeresIdentifier::Loss::kHuber;
+  if (name == "cauchy") return CeresIdentifier::Loss::kCauchy;
+  throw std::invalid_argument("unknown loss '" + name + "' (expected none, huber or cauchy)");
+}
+
+std::string LossName(CeresIdentifier::Loss loss) {
+  switch (loss) {
+    case CeresIdentifier::Loss::kNone:
+      return "none";
+    case CeresIdentifier::Loss::kHuber:
+      return "huber";
+    case CeresIdentifier::Loss::kCauchy:
+      return "cauchy";
+  }
+  return "none";
+}
+
+CeresIdentifier::TrustRegion ParseTrustRegion(const std::string& name) {
+  if (name == "levenberg-marquardt") return CeresIdentifier::TrustRegion::kLevenbergMarquardt;
+  if (name == "dogleg") return CeresIdentifier::TrustRegion::kDogleg;
+  throw std::invalid_argument("unknown trust region '" + name +
+                              "' (expected levenberg-marquardt or dogleg)");
+}
+
+std::string TrustRegionName(CeresIdentifier::TrustRegion strategy) {
+  return strategy == CeresIdentifier::TrustRegion::kDogleg ? "dogleg" : "levenberg-marquardt";
+}
+
+}  // namespace frictune

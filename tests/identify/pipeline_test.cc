@@ -1,0 +1,70 @@
+#include "frictune/identify/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include "test_problems.h"
+
+namespace frictune {
+namespace {
+
+using testing::RelativeDifference;
+
+// A GA of 2000 generations (a fifth of the paper's), enough to land in the global basin
+// that the refinement then finishes exactly. One thread: the result is the same for any
+// thread count, and a shared machine runs one thread fastest.
+PipelineOptions ShortGa() {
+  PipelineOptions options;
+  options.ga.generations = 2000;
+  options.ga.seed = 3;
+  options.ga.threads = 1;
+  return options;
+}
+
+TEST(IdentificationPipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
+  const Measurements data = testing::Table2Sweep();
+  const StribeckBounds bounds = DefaultStribeckBounds(data);
+  const Fit exact = IdentificationPipeline("separable", {}).Identify(data, bounds);
+  const Fit fit = IdentificationPipeline("ga+ceres", ShortGa()).Identify(data, bounds);
+  EXPECT_LT(RelativeDifference(fit.cost, exact.cost), 1e-9);
+  EXPECT_EQ(fit.method, "ga+ceres");
+  ASSERT_EQ(fit.stages.size(), 2u);
+  EXPECT_EQ(fit.stages[0].method, "ga");
+  EXPECT_EQ(fit.stages[1].method, "ceres");
+  // The refinement starts where the GA stopped.
+  EXPECT_NEAR(fit.stages[1].initial_cost, fit.stages[0].final_cost, 1e-12);
+  EXPECT_EQ(fit.evaluations, fit.stages[0].evaluations + fit.stages[1].evaluations);
+  ASSERT_TRUE(fit.uncertainty.has_value());
+  for (const auto& p : fit.uncertainty->parameters) EXPECT_TRUE(p.well_identified) << p.reason;
+}
+
+TEST(IdentificationPipeline, GaPlusNloptRefinesFromTheGaResult) {
+  const Measurements data = testing::Table2Sweep();
+  const StribeckBounds bounds = DefaultStribeckBounds(data);
+  const Fit exact = IdentificationPipeline("separable", {}).Identify(data, bounds);
+  const Fit fit = IdentificationPipeline("ga+nlopt:LN_BOBYQA", ShortGa()).Identify(data, bounds);
+  EXPECT_LT(RelativeDifference(fit.cost, exact.cost), 1e-7);
+  EXPECT_LE(fit.cost, fit.stages[0].final_cost);
+}
+
+TEST(IdentificationPipeline, RejectsMalformedMethodsWithTheReason) {
+  const PipelineOptions options;
+  auto message = [&options](const std::string& method) {
+    try {
+      IdentificationPipeline pipeline(method, options);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_NE(message("simplex").find("unknown method 'simplex'"), std::string::npos);
+  EXPECT_NE(message("nlopt:LN_FOO").find("unknown NLopt algorithm 'LN_FOO'"), std::string::npos);
+  EXPECT_NE(message("ceres+ga").find("can only be the first stage"), std::string::npos);
+  EXPECT_NE(message("ga+").find("empty stage"), std::string::npos);
+  PipelineOptions robust;
+  robust.ceres.loss = CeresIdentifier::Loss::kHuber;
+  EXPECT_THROW(IdentificationPipeline("separable", robust), std::invalid_argument);
+  EXPECT_NO_THROW(IdentificationPipeline("separable+ceres", robust));
+}
+
+}  // namespace
+}  // namespace frictune

@@ -1,0 +1,140 @@
+#include "frictune/identify/uncertainty.h"
+
+#include <gtest/gtest.h>
+
+#include "frictune/data/synthetic.h"
+#include <Eigen/Dense>
+
+#include "frictune/identify/separable_identifier.h"
+#include "frictune/identify/stribeck_derivatives.h"
+#include "test_problems.h"
+
+namespace frictune {
+namespace {
+
+using testing::DefaultProblem;
+
+Fit FitExactly(const Measurements& data, const StribeckBounds& bounds) {
+  IdentifyProblem problem;
+  problem.data = &data;
+  problem.bounds = bounds;
+  return SeparableIdentifier({}).Identify(problem);
+}
+
+// The paper's Table 2 curve, measured at `speeds`, with noise sd 0.02 N*m.
+Measurements Sweep(const std::string& speeds, std::uint64_t seed) {
+  return GenerateStribeckSweep(StribeckParameters::PaperTable2(), ParseSpeedSweep(speeds), 0.02,
+                               seed);
+}
+
+// Over 50 noise draws a 95 % interval should miss the truth about 2.5 times; at least
+// 43 of 50 covered (86 %) would fail by chance with probability below 0.2 % for exact
+// 95 % intervals, so a failure means the intervals are too narrow.
+TEST(Uncertainty, NinetyFivePercentIntervalsCoverTheTruthInAtLeast85PercentOfDraws) {
+  const StribeckParameters truth = StribeckParameters::PaperTable2();
+  std::array<int, StribeckParameters::kSize> covered{};
+  double mean_variance = 0.0;
+  constexpr int kDraws = 50;
+  for (int seed = 1; seed <= kDraws; ++seed) {
+    const Measurements data = Sweep("log:0.02:5:50", 1000 + seed);
+    const StribeckBounds bounds = DefaultStribeckBounds(data);
+    const Fit fit = FitExactly(data, bounds);
+    const FitUncertainty u = EstimateUncertainty(data, fit.params, bounds);
+    EXPECT_EQ(u.degrees_of_freedom, 92);
+    mean_variance += u.residual_variance / kDraws;
+    for (int i = 0; i < StribeckParameters::kSize; ++i) {
+      const ParameterUncertainty& p = u.parameters[i];
+      EXPECT_TRUE(p.well_identified) << StribeckParameters::Names()[i] << ": " << p.reason;
+      if (p.well_identified && p.lower <= truth[i] && truth[i] <= p.upper) ++covered[i];
+    }
+  }
+  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+    EXPECT_GE(covered[i], 43) << StribeckParameters::Names()[i] << " covered " << covered[i]
+                              << " of " << kDraws;
+  }
+  // s^2 estimates the noise variance 0.02^2; its mean over 50 draws is within 10 %.
+  EXPECT_NEAR(mean_variance, 0.0004, 0.00004);
+}
+
+TEST(Uncertainty, FlagsABranchMeasuredOnlyAtHighSpeedsAsPoorlyIdentified) {
+  // Positive speeds from 2 to 5 rad/s only: the Stribeck dip (vs_pos = 0.37 rad/s) has died
+  // out there, so the branch's four parameters are not all pinned down (the fit explains
+  // the noise with some other dip); the well-measured negative branch is fine.
+  const Measurements data = Sweep("-5,-3,-2,-1.5,-1,-0.7,-0.5,-0.3,-0.2,-0.1,-0.05,-0.02,"
+                                  "2,2.5,3,3.5,4,4.5,5",
+                                  1);
+  const StribeckBounds bounds = DefaultStribeckBounds(data);
+  const FitUncertainty u = EstimateUncertainty(data, FitExactly(data, bounds).params, bounds);
+  int flagged = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!u.parameters[i].well_identified) {
+      ++flagged;
+      EXPECT_FALSE(u.parameters[i].reason.empty());
+    }
+  }
+  EXPECT_GE(flagged, 1);
+  for (int i = 4; i < 8; ++i) {
+    EXPECT_TRUE(u.parameters[i].well_identified)
+        << StribeckParameters::Names()[i] << ": " << u.parameters[i].reason;
+  }
+}
+
+TEST(Uncertainty, FlagsABranchWithNoMoreSpeedsThanParameters) {
+  const Measurements data = Sweep("log:0.02:5:20", 2);
+  Measurements few = testing::Branch(data, -1.0);
+  for (double v : {0.05, 0.3, 1.0, 4.0}) {
+    few.speed.push_back(v);
+    few.torque.push_back(StribeckTorque(StribeckParameters::PaperTable2().data(), v));
+  }
+  const StribeckBounds bounds = DefaultStribeckBounds(few);
+  const FitUncertainty u = EstimateUncertainty(few, FitExactly(few, bounds).params, bounds);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_FALSE(u.parameters[i].well_identified);
+    EXPECT_NE(u.parameters[i].reason.find("only 4 distinct speeds"), std::string::npos)
+        << u.parameters[i].reason;
+  }
+}
+
+TEST(Uncertainty, FlagsAParameterOnABoundAndABranchWithoutData) {
+  const Measurements data = testing::Branch(Sweep("log:0.02:5:50", 3), 1.0);
+  StribeckBounds bounds = DefaultStribeckBounds(data);
+  bounds.Apply("sigma_pos=0:0.9");  // the truth is 0.946
+  const Fit fit = FitExactly(data, bounds);
+  const FitUncertainty u = EstimateUncertainty(data, fit.params, bounds);
+  const ParameterUncertainty& sigma = u.parameters[StribeckParameters::kSigmaPos];
+  EXPECT_FALSE(sigma.well_identified);
+  EXPECT_NE(sigma.reason.find("on its upper bound 0.9"), std::string::npos) << sigma.reason;
+  EXPECT_EQ(u.degrees_of_freedom, 50 - 3);
+  // The others' standard errors are conditional on sigma_pos held at its bound:
+  // s^2 (J_f^T J_f)^-1 over the three free columns, computed here with Eigen.
+  const Eigen::MatrixXd jacobian = StribeckDerivatives(data).ResidualJacobian(fit.params.data());
+  Eigen::MatrixXd free(jacobian.rows(), 3);
+  free << jacobian.col(0), jacobian.col(1), jacobian.col(2);
+  const Eigen::MatrixXd covariance =
+      u.residual_variance * (free.transpose() * free).inverse();
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(u.parameters[k].well_identified) << u.parameters[k].reason;
+    EXPECT_NEAR(u.parameters[k].standard_error, std::sqrt(covariance(k, k)),
+                1e-6 * std::sqrt(covariance(k, k)));
+  }
+  for (int i = 4; i < 8; ++i) {
+    EXPECT_NE(u.parameters[i].reason.find("no data"), std::string::npos);
+  }
+}
+
+TEST(Uncertainty, NamesTheParametersOfARankDeficientBranch) {
+  // A Stribeck speed at the bottom of its box puts the dip below every measured speed:
+  // exp(-(v/vs)^2) vanishes at all rows, so Fs and vs have no effect on the fit.
+  const Measurements data = Sweep("log:0.02:5:50", 4);
+  const StribeckBounds bounds = DefaultStribeckBounds(data);
+  StribeckParameters params = FitExactly(data, bounds).params;
+  params[StribeckParameters::kVsPos] = 0.5 * bounds.lower[StribeckParameters::kVsPos] +
+                                       0.5 * 0.003;
+  const FitUncertainty u = EstimateUncertainty(data, params, bounds);
+  const std::string& reason = u.parameters[StribeckParameters::kFcPos].reason;
+  EXPECT_NE(reason.find("rank deficient"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("Fs_pos"), std::string::npos) << reason;
+}
+
+}  // namespace
+}  // namespace frictune
