@@ -8,4 +8,5 @@ function(frictune_add_benchmark name)
 endfunction()
 
 # frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
+frictune_add_benchmark(identify_methods_benchmark identify_methods_benchmark.cc)
 

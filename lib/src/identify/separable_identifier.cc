@@ -13,11 +13,12 @@
 namespace frictune {
 namespace {
 
-// One branch: speeds and torques as magnitudes in the branch's direction, and the box of
-// its linear parameters theta = (Fc, Fs, sigma).
+// One branch: speeds and torques as magnitudes in the branch's direction, the sums that
+// do not depend on vs, and the box of its linear parameters theta = (Fc, Fs, sigma).
 struct Branch {
-  Eigen::ArrayXd speed, torque;
-  double torque_squares = 0.0;  // sum |T|^2
+  Eigen::ArrayXd speed, torque, minus_speed_squared;
+  double rows = 0.0, sum_speed = 0.0, sum_speed_squared = 0.0, sum_torque = 0.0,
+         sum_speed_torque = 0.0, sum_torque_squared = 0.0;
   Eigen::Vector3d lower, upper;
 };
 
@@ -91,23 +92,25 @@ LinearFit BoundedLeastSquares(const Eigen::Matrix3d& G, const Eigen::Vector3d& b
   return best;
 }
 
-// Profile of the branch's J_e over the Stribeck speed: the best linear fit at vs.
+// Profile of the branch's J_e over the Stribeck speed: the best linear fit at vs. The
+// normal equations of the columns [1 - g, g, v] need only four sums over g; the rest
+// are fixed per branch.
 LinearFit Profile(const Branch& branch, double vs) {
-  const Eigen::ArrayXd g = (-(branch.speed / vs).square()).exp();
-  const Eigen::ArrayXd one_minus_g = 1.0 - g;
+  const Eigen::ArrayXd g = (branch.minus_speed_squared * (1.0 / (vs * vs))).exp();
+  const double sum_g = g.sum(), sum_gg = g.square().sum();
+  const double sum_gv = (g * branch.speed).sum(), sum_gt = (g * branch.torque).sum();
   Eigen::Matrix3d G;
-  G(0, 0) = one_minus_g.square().sum();
-  G(0, 1) = (one_minus_g * g).sum();
-  G(0, 2) = (one_minus_g * branch.speed).sum();
-  G(1, 1) = g.square().sum();
-  G(1, 2) = (g * branch.speed).sum();
-  G(2, 2) = branch.speed.square().sum();
+  G(0, 0) = branch.rows - 2.0 * sum_g + sum_gg;
+  G(0, 1) = sum_g - sum_gg;
+  G(0, 2) = branch.sum_speed - sum_gv;
+  G(1, 1) = sum_gg;
+  G(1, 2) = sum_gv;
+  G(2, 2) = branch.sum_speed_squared;
   G(1, 0) = G(0, 1);
   G(2, 0) = G(0, 2);
   G(2, 1) = G(1, 2);
-  const Eigen::Vector3d b((one_minus_g * branch.torque).sum(), (g * branch.torque).sum(),
-                          (branch.speed * branch.torque).sum());
-  return BoundedLeastSquares(G, b, branch.torque_squares, branch.lower, branch.upper);
+  const Eigen::Vector3d b(branch.sum_torque - sum_gt, sum_gt, branch.sum_speed_torque);
+  return BoundedLeastSquares(G, b, branch.sum_torque_squared, branch.lower, branch.upper);
 }
 
 struct BranchResult {
@@ -205,7 +208,13 @@ Fit SeparableIdentifier::Identify(const IdentifyProblem& problem) const {
     Branch branch;
     branch.speed = Eigen::Map<const Eigen::ArrayXd>(speed.data(), speed.size());
     branch.torque = Eigen::Map<const Eigen::ArrayXd>(torque.data(), torque.size());
-    branch.torque_squares = branch.torque.square().sum();
+    branch.minus_speed_squared = -branch.speed.square();
+    branch.rows = static_cast<double>(speed.size());
+    branch.sum_speed = branch.speed.sum();
+    branch.sum_speed_squared = branch.speed.square().sum();
+    branch.sum_torque = branch.torque.sum();
+    branch.sum_speed_torque = (branch.speed * branch.torque).sum();
+    branch.sum_torque_squared = branch.torque.square().sum();
     branch.lower << bounds.lower[offset], bounds.lower[offset + 1], bounds.lower[offset + 3];
     branch.upper << bounds.upper[offset], bounds.upper[offset + 1], bounds.upper[offset + 3];
     const BranchResult result =
