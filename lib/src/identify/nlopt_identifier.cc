@@ -50,7 +50,9 @@ struct Callback {
   std::int64_t evaluations = 0;
   std::exception_ptr error;
 
-  static bool IsSpeed(int i) { return i == 2 || i == 6; }
+  static bool IsSpeed(int i) {
+    return i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
+  }
 
   void Decode(const double* u) {
     for (std::size_t k = 0; k < free.size(); ++k) {

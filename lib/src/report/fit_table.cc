@@ -81,7 +81,7 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   std::snprintf(line, sizeof line, "%-22s %lld\n", "evaluations",
                 static_cast<long long>(fit.evaluations));
   out << line;
-  std::snprintf(line, sizeof line, "%-22s %.3f s\n", "wall time", fit.seconds);
+  std::snprintf(line, sizeof line, "%-22s %.3g s\n", "wall time", fit.seconds);
   out << line;
   std::snprintf(line, sizeof line, "%-22s %s\n", "termination", fit.termination.c_str());
   out << line;
