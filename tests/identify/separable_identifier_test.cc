@@ -105,9 +105,13 @@ TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeres
     } else if (i == StribeckParameters::kSigmaPos) {
       EXPECT_LT(gradient[i], 0.0);  // J_e would fall above the upper bound
     } else {
-      // Brent places vs to sqrt(eps) relative, where J_e is flat to rounding: that leaves a
-      // gradient of O(curvature * 1e-8) along log vs, while J_e itself is exact to ~1e-14.
-      EXPECT_LT(std::abs(sensitivity), 1e-5 * fit.cost) << StribeckParameters::Names()[i];
+      // Brent stops once u = log vs is bracketed to about sqrt(eps) relative, where J_e is
+      // flat to rounding: the gradient left along u is O(sqrt(eps)) of J_e (1e-6 to 6e-6
+      // measured here) while J_e itself is exact to ~1e-15. The linear parameters are
+      // solved exactly (1e-11 measured).
+      const bool speed = i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
+      EXPECT_LT(std::abs(sensitivity), (speed ? 1e-4 : 1e-9) * fit.cost)
+          << StribeckParameters::Names()[i];
     }
   }
   IdentifyProblem from_optimum = problem;

@@ -110,7 +110,15 @@ LinearFit Profile(const Branch& branch, double vs) {
   G(2, 0) = G(0, 2);
   G(2, 1) = G(1, 2);
   const Eigen::Vector3d b(branch.sum_torque - sum_gt, sum_gt, branch.sum_speed_torque);
-  return BoundedLeastSquares(G, b, branch.sum_torque_squared, branch.lower, branch.upper);
+  LinearFit fit = BoundedLeastSquares(G, b, branch.sum_torque_squared, branch.lower, branch.upper);
+  // The quadratic form ranks the faces, but it cancels sum |T|^2 down to J_e (a factor
+  // of 1e5 on the Table 2 sweep); the residuals themselves give the profile Brent
+  // minimises to full precision.
+  fit.cost = 0.5 * (branch.torque - fit.theta[0] * (1.0 - g) - fit.theta[1] * g -
+                    fit.theta[2] * branch.speed)
+                       .square()
+                       .sum();
+  return fit;
 }
 
 struct BranchResult {
