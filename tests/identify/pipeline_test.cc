@@ -20,12 +20,20 @@ PipelineOptions ShortGa() {
   return options;
 }
 
-TEST(IdentificationPipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
-  const Measurements data = testing::Table2Sweep();
-  const StribeckBounds bounds = DefaultStribeckBounds(data);
-  const Fit exact = IdentificationPipeline("separable", {}).Identify(data, bounds);
-  const Fit fit = IdentificationPipeline("ga+ceres", ShortGa()).Identify(data, bounds);
-  EXPECT_LT(RelativeDifference(fit.cost, exact.cost), 1e-9);
+// The Table 2 sweep, its default box and its exact optimum.
+class Table2Pipeline : public ::testing::Test {
+ protected:
+  Table2Pipeline()
+      : data_(testing::Table2Sweep()), bounds_(DefaultStribeckBounds(data_)),
+        exact_(IdentificationPipeline("separable", {}).Identify(data_, bounds_)) {}
+  Measurements data_;
+  StribeckBounds bounds_;
+  Fit exact_;
+};
+
+TEST_F(Table2Pipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
+  const Fit fit = IdentificationPipeline("ga+ceres", ShortGa()).Identify(data_, bounds_);
+  EXPECT_LT(RelativeDifference(fit.cost, exact_.cost), 1e-9);
   EXPECT_EQ(fit.method, "ga+ceres");
   ASSERT_EQ(fit.stages.size(), 2u);
   EXPECT_EQ(fit.stages[0].method, "ga");
@@ -37,12 +45,9 @@ TEST(IdentificationPipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
   for (const auto& p : fit.uncertainty->parameters) EXPECT_TRUE(p.well_identified) << p.reason;
 }
 
-TEST(IdentificationPipeline, GaPlusNloptRefinesFromTheGaResult) {
-  const Measurements data = testing::Table2Sweep();
-  const StribeckBounds bounds = DefaultStribeckBounds(data);
-  const Fit exact = IdentificationPipeline("separable", {}).Identify(data, bounds);
-  const Fit fit = IdentificationPipeline("ga+nlopt:LN_BOBYQA", ShortGa()).Identify(data, bounds);
-  EXPECT_LT(RelativeDifference(fit.cost, exact.cost), 1e-7);
+TEST_F(Table2Pipeline, GaPlusNloptRefinesFromTheGaResult) {
+  const Fit fit = IdentificationPipeline("ga+nlopt:LN_BOBYQA", ShortGa()).Identify(data_, bounds_);
+  EXPECT_LT(RelativeDifference(fit.cost, exact_.cost), 1e-7);
   EXPECT_LE(fit.cost, fit.stages[0].final_cost);
 }
 
