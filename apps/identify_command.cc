@@ -17,6 +17,14 @@ struct IdentifyOptions {
   std::string method = "ga";
 };
 
+// The GA's size, for a method with a GA stage: "population 300 in 4 islands, ...".
+std::string GaSummary(const std::string& method, const IdentifierSettings& settings) {
+  if (method != "ga" && method.rfind("ga+", 0) != 0) return "";
+  const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
+  return "population " + std::to_string(ga.population) + " in " + std::to_string(ga.islands) +
+         " islands, generations " + std::to_string(ga.generations) + ", ";
+}
+
 int RunIdentify(IdentifyOptions options) {
   IdentifierSettings& settings = options.settings;
   Progress progress(!settings.quiet);
@@ -30,7 +38,8 @@ int RunIdentify(IdentifyOptions options) {
   std::cout << "frictune identify: " << data.source << " (" << data.size() << " rows: "
             << data.CountPositive() << " positive, " << data.CountNegative()
             << " negative speeds)\n"
-            << "method: " << options.method << " (seed " << settings.pipeline.ga.seed << ")\n\n"
+            << "method: " << options.method << " (" << GaSummary(options.method, settings)
+            << "seed " << settings.pipeline.ga.seed << ")\n\n"
             << FormatFitTable(fit, MeanAbsTorque(data));
   if (!settings.json_path.empty()) {
     nlohmann::json json = FitToJson(fit);
