@@ -35,6 +35,20 @@ TEST(StribeckObjective, VectorisedCostEqualsTheDirectSumAtRandomPoints) {
   }
 }
 
+TEST(StribeckObjective, LogSpeedCostIsTheSumOfItsBranchTermsBitForBit) {
+  const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
+  const StribeckObjective objective(data);
+  StribeckParameters p = StribeckParameters::PaperTable2();
+  double z[8];
+  std::copy(p.values.begin(), p.values.end(), z);
+  z[2] = std::log(z[2]);
+  z[6] = std::log(z[6]);
+  const double sum = objective.BranchCostWithLogStribeckSpeed(0, z) +
+                     objective.BranchCostWithLogStribeckSpeed(1, z);
+  EXPECT_EQ(objective.CostWithLogStribeckSpeeds(z), sum);
+  EXPECT_NEAR(sum, objective.Cost(p.data()), 1e-12 * sum);
+}
+
 TEST(StribeckObjective, TheTable2OptimumAndTruthHaveTheirPublishedCosts) {
   // The file header gives J_e = 0.020945 at the true (Table 2) parameters.
   const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);

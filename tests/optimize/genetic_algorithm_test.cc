@@ -49,9 +49,55 @@ TEST(GeneticAlgorithm, CountsTheCostCallsItMakesAndSkipsUnchangedChildren) {
   options.threads = 2;
   const MinimizeResult result = GeneticAlgorithm(options).Minimize(problem);
   EXPECT_EQ(result.evaluations, calls.load());
-  // Every elite at least is carried over unevaluated after the first generation.
+  // Every elite at least is carried over unevaluated after the first generation; the
+  // initial population is evaluated whole.
   EXPECT_LE(result.evaluations, 60 * 400 - options.islands * 399);
-  EXPECT_GT(result.evaluations, 60 * 400 / 2);
+  EXPECT_GE(result.evaluations, 60);
+}
+
+// The shifted sphere as a sum of three terms, one per variable.
+BoxProblem SplitShiftedSphere() {
+  BoxProblem problem = ShiftedSphere();
+  static constexpr double kCentre[3] = {1.0, -2.0, 0.5};
+  problem.block_of = {0, 1, 2};
+  problem.block_cost = [](int b, const double* x) { return std::pow(x[b] - kCentre[b], 2); };
+  problem.cost = [split = problem.block_cost](const double* x) {
+    return split(0, x) + split(1, x) + split(2, x);
+  };
+  return problem;
+}
+
+TEST(GeneticAlgorithm, ASplitCostGivesTheSameSearchWithFewerEvaluations) {
+  BoxProblem whole = SplitShiftedSphere();
+  whole.block_of.clear();
+  whole.block_cost = nullptr;
+  const MinimizeResult plain = GeneticAlgorithm(SmallRun()).Minimize(whole);
+  const MinimizeResult split = GeneticAlgorithm(SmallRun()).Minimize(SplitShiftedSphere());
+  EXPECT_EQ(split.x, plain.x);
+  EXPECT_EQ(split.best_cost_history, plain.best_cost_history);
+  EXPECT_LT(split.evaluations, plain.evaluations);
+}
+
+TEST(GeneticAlgorithm, CountsSplitCostTermsProRata) {
+  BoxProblem problem = SplitShiftedSphere();
+  const auto split = problem.block_cost;
+  std::atomic<std::int64_t> calls{0};
+  problem.block_cost = [&calls, split](int b, const double* x) {
+    ++calls;
+    return split(b, x);
+  };
+  const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(problem);
+  EXPECT_EQ(result.evaluations, (calls.load() + 1) / 3);
+}
+
+TEST(GeneticAlgorithm, RejectsAGroupingThatDoesNotFit) {
+  BoxProblem problem = SplitShiftedSphere();
+  problem.block_of = {0, 1};
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  problem.block_of = {0, 2, 2};  // term 1 has no variables
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  problem.block_of = {0, -1, 1};
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
 }
 
 TEST(GeneticAlgorithm, BestCostNeverGetsWorse) {

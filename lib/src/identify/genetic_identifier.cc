@@ -17,6 +17,12 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
     box.upper[i] = std::log(box.upper[i]);
   }
   box.cost = [&objective](const double* z) { return objective.CostWithLogStribeckSpeeds(z); };
+  // The branches are independent terms of J_e: a child keeps a parent's branch term when
+  // it inherits that branch's four genes unchanged.
+  box.block_of = {0, 0, 0, 0, 1, 1, 1, 1};
+  box.block_cost = [&objective](int branch, const double* z) {
+    return objective.BranchCostWithLogStribeckSpeed(branch, z);
+  };
 
   const MinimizeResult result = algorithm_.Minimize(box);
   Fit fit;

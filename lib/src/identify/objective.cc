@@ -53,7 +53,12 @@ double StribeckObjective::Cost(const double* x) const {
 }
 
 double StribeckObjective::CostWithLogStribeckSpeeds(const double* z) const {
-  return positive_.Cost(z, std::exp(-2.0 * z[2])) + negative_.Cost(z + 4, std::exp(-2.0 * z[6]));
+  return BranchCostWithLogStribeckSpeed(0, z) + BranchCostWithLogStribeckSpeed(1, z);
+}
+
+double StribeckObjective::BranchCostWithLogStribeckSpeed(int branch, const double* z) const {
+  const double* p = z + 4 * branch;
+  return (branch == 0 ? positive_ : negative_).Cost(p, std::exp(-2.0 * p[2]));
 }
 
 Eigen::VectorXd StribeckObjective::Residuals(const double* x) const {

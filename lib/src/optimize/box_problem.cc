@@ -1,5 +1,6 @@
 #include "frictune/optimize/box_problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -23,6 +24,34 @@ void BoxProblem::Validate() const {
     }
   }
   if (!cost) throw std::invalid_argument("the problem has no cost function");
+  if (!block_cost) return;
+  if (block_of.size() != lower.size()) {
+    std::ostringstream message;
+    message << "the problem groups " << block_of.size() << " variables into cost terms, but has "
+            << lower.size();
+    throw std::invalid_argument(message.str());
+  }
+  for (std::size_t j = 0; j < block_of.size(); ++j) {
+    if (block_of[j] < 0) {
+      std::ostringstream message;
+      message << "variable " << j << " is in cost term " << block_of[j] << ", not one >= 0";
+      throw std::invalid_argument(message.str());
+    }
+  }
+  std::vector<bool> used(Blocks(), false);
+  for (int block : block_of) used[block] = true;
+  for (std::size_t b = 0; b < used.size(); ++b) {
+    if (!used[b]) {
+      std::ostringstream message;
+      message << "cost term " << b << " has no variables";
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
+int BoxProblem::Blocks() const {
+  if (!block_cost || block_of.empty()) return 1;
+  return *std::max_element(block_of.begin(), block_of.end()) + 1;
 }
 
 }  // namespace frictune

@@ -89,25 +89,32 @@ GeneticAlgorithm::GeneticAlgorithm(Options options) : options_(std::move(options
   }
 }
 
-void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int size,
-                             const double* parents_pool, double* children, double* child_costs,
-                             double p_m, Workspace* work) const {
+void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs,
+                             const double* terms, int size, const double* parents_pool,
+                             double* children, double* child_terms, double p_m,
+                             Workspace* work) const {
   const int d = problem.Dimension();
+  const int blocks = work->blocks;
+  const std::vector<int>& block_of = work->block_of;
+  auto copy_terms = [&](int from, int to) {
+    std::copy_n(terms + static_cast<std::size_t>(from) * blocks, blocks,
+                child_terms + static_cast<std::size_t>(to) * blocks);
+  };
   std::mt19937_64& rng = work->rng;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
 
   // Elitism: the island's best individual survives unchanged in its first slot.
   const int elite = static_cast<int>(std::min_element(costs, costs + size) - costs);
   std::copy_n(parents_pool + static_cast<std::size_t>(elite) * d, d, children);
-  child_costs[0] = costs[elite];
+  copy_terms(elite, 0);
   SelectParents(costs, size, size - 1, rng, &work->cumulative, &work->parents);
   for (int k = 0; k < size - 1; ++k) {
     std::copy_n(parents_pool + static_cast<std::size_t>(work->parents[k]) * d, d,
                 children + static_cast<std::size_t>(k + 1) * d);
-    child_costs[k + 1] = costs[work->parents[k]];
+    copy_terms(work->parents[k], k + 1);
   }
-  // A child that crossover and mutation leave identical to its parent keeps the
-  // parent's cost; the others are marked NaN, to be evaluated.
+  // A cost term whose variables crossover and mutation leave as they were in a parent
+  // keeps that parent's value; the others are marked NaN, to be evaluated.
   const double unknown = std::numeric_limits<double>::quiet_NaN();
   // Uniform crossover of consecutive pairs: each gene swapped with probability 1/2.
   for (int k = 1; k + 1 < size; k += 2) {
@@ -115,7 +122,9 @@ void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int
     double* a = children + static_cast<std::size_t>(k) * d;
     double* b = a + d;
     std::uint64_t bits = 0;
-    std::uint64_t changed = 0;
+    // Per cost term: did a gene that differs between the mates move, or stay?
+    work->swapped.assign(blocks, 0);
+    work->kept.assign(blocks, 0);
     for (int j = 0; j < d; ++j, bits >>= 1) {
       if (j % 64 == 0) bits = rng();
       // Swap by masked XOR of the bit patterns: the coin is unpredictable, and a branch
@@ -124,14 +133,25 @@ void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int
       std::uint64_t x, y;
       std::memcpy(&x, &a[j], sizeof x);
       std::memcpy(&y, &b[j], sizeof y);
-      const std::uint64_t difference = (x ^ y) & mask;
+      const std::uint64_t differ = x ^ y;
+      const std::uint64_t difference = differ & mask;
       x ^= difference;
       y ^= difference;
-      changed |= difference;
+      work->swapped[block_of[j]] |= difference != 0;
+      work->kept[block_of[j]] |= (differ & ~mask) != 0;
       std::memcpy(&a[j], &x, sizeof x);
       std::memcpy(&b[j], &y, sizeof y);
     }
-    if (changed != 0) child_costs[k] = child_costs[k + 1] = unknown;
+    double* terms_a = child_terms + static_cast<std::size_t>(k) * blocks;
+    double* terms_b = terms_a + blocks;
+    for (int block = 0; block < blocks; ++block) {
+      if (!work->swapped[block]) continue;  // as in its own parent
+      if (work->kept[block]) {
+        terms_a[block] = terms_b[block] = unknown;  // a mix of both parents
+      } else {
+        std::swap(terms_a[block], terms_b[block]);  // as in the other parent
+      }
+    }
   }
   // Mutation with probability p_m per gene. The genes to mutate are found by geometric
   // skips, one random draw per mutation rather than one per gene.
@@ -146,7 +166,7 @@ void GeneticAlgorithm::Breed(const BoxProblem& problem, const double* costs, int
     const double upper = problem.upper[j];
     const double range = upper - lower;
     double& gene = children[d + g];
-    child_costs[1 + g / d] = unknown;
+    child_terms[(1 + g / d) * blocks + block_of[j]] = unknown;
     // A uniform step in (-1, 1) x range x 10^-k with k uniform in {0, ..., 7}: the same
     // operator explores early and refines the elite late. One 64-bit draw gives k (top
     // three bits) and the step (53 low bits).
@@ -174,7 +194,15 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     return pool.data() + static_cast<std::size_t>(i) * d;
   };
 
-  Workspace work{std::mt19937_64(options_.seed), {}, {}};
+  Workspace work;
+  work.rng.seed(options_.seed);
+  work.blocks = problem.Blocks();
+  work.block_of = work.blocks > 1 ? problem.block_of : std::vector<int>(d, 0);
+  const int blocks = work.blocks;
+  // The cost of term b of individual i, as the problem defines it.
+  auto term_cost = [&problem, blocks](int b, const double* x) {
+    return blocks > 1 ? problem.block_cost(b, x) : problem.cost(x);
+  };
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> population(static_cast<std::size_t>(m) * d);
   std::vector<double> offspring(population.size());
@@ -184,11 +212,15 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
           problem.lower[j] + unit(work.rng) * (problem.upper[j] - problem.lower[j]);
     }
   }
-  // Cost of each individual; NaN until evaluated.
-  std::vector<double> costs(m, std::numeric_limits<double>::quiet_NaN());
-  std::vector<double> offspring_costs(m);
+  // Each individual's cost terms (NaN until evaluated) and their sum, its cost.
+  std::vector<double> terms(static_cast<std::size_t>(m) * blocks,
+                            std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> offspring_terms(terms.size());
+  std::vector<double> costs(m);
   std::vector<double> migrants(static_cast<std::size_t>(islands) * d);
+  std::vector<double> migrant_terms(static_cast<std::size_t>(islands) * blocks);
   std::vector<double> migrant_costs(islands);
+  std::int64_t term_evaluations = 0;
 
   MinimizeResult result;
   result.cost = std::numeric_limits<double>::infinity();
@@ -202,18 +234,27 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     std::exception_ptr failure;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : evaluated)
     for (int i = 0; i < m; ++i) {
-      if (!std::isnan(costs[i])) continue;
-      try {
-        const double cost = problem.cost(individual(population, i));
-        costs[i] = std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
-      } catch (...) {
+      double* own = &terms[static_cast<std::size_t>(i) * blocks];
+      double sum = 0.0;
+      for (int b = 0; b < blocks; ++b) {
+        if (std::isnan(own[b])) {
+          try {
+            const double value = term_cost(b, individual(population, i));
+            own[b] = std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
+          } catch (...) {
 #pragma omp critical(frictune_genetic_failure)
-        if (!failure) failure = std::current_exception();
+            if (!failure) failure = std::current_exception();
+            own[b] = std::numeric_limits<double>::infinity();
+          }
+          ++evaluated;
+        }
+        sum += own[b];
       }
-      ++evaluated;
+      costs[i] = std::isfinite(sum) ? sum : std::numeric_limits<double>::infinity();
     }
     if (failure) std::rethrow_exception(failure);
-    result.evaluations += evaluated;
+    term_evaluations += evaluated;
+    result.evaluations = (term_evaluations + blocks / 2) / blocks;
     result.iterations = t + 1;
 
     const int best = BestOf(costs, 0, m);
@@ -249,6 +290,8 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
       for (int k = 0; k < islands; ++k) {
         const int from = BestOf(costs, island_begin(k), island_begin(k + 1));
         std::copy_n(individual(population, from), d, &migrants[static_cast<std::size_t>(k) * d]);
+        std::copy_n(&terms[static_cast<std::size_t>(from) * blocks], blocks,
+                    &migrant_terms[static_cast<std::size_t>(k) * blocks]);
         migrant_costs[k] = costs[from];
       }
       for (int k = 0; k < islands; ++k) {
@@ -258,6 +301,8 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
                              costs.begin() + island_begin(next + 1)) -
             costs.begin());
         std::copy_n(&migrants[static_cast<std::size_t>(k) * d], d, individual(population, worst));
+        std::copy_n(&migrant_terms[static_cast<std::size_t>(k) * blocks], blocks,
+                    &terms[static_cast<std::size_t>(worst) * blocks]);
         costs[worst] = migrant_costs[k];
       }
     }
@@ -267,11 +312,13 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
                        (options_.mutation_start - options_.mutation_end) * t / generations;
     for (int k = 0; k < islands; ++k) {
       const int begin = island_begin(k);
-      Breed(problem, &costs[begin], island_begin(k + 1) - begin, individual(population, begin),
-            individual(offspring, begin), &offspring_costs[begin], p_m, &work);
+      Breed(problem, &costs[begin], &terms[static_cast<std::size_t>(begin) * blocks],
+            island_begin(k + 1) - begin, individual(population, begin),
+            individual(offspring, begin), &offspring_terms[static_cast<std::size_t>(begin) * blocks],
+            p_m, &work);
     }
     population.swap(offspring);
-    costs.swap(offspring_costs);
+    terms.swap(offspring_terms);
   }
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -25,6 +25,9 @@ class StribeckObjective {
   // The same J_e with z[2] = ln vs_pos and z[6] = ln vs_neg, the coordinates in which
   // the GA searches the Stribeck speeds (they span decades).
   double CostWithLogStribeckSpeeds(const double* z) const;
+  // Its term for one branch (0 positive, 1 negative), from that branch's four values;
+  // CostWithLogStribeckSpeeds(z) is the sum of the two, positive first.
+  double BranchCostWithLogStribeckSpeed(int branch, const double* z) const;
   // e_I of eq. (28) for every row, in the order of the measurements.
   Eigen::VectorXd Residuals(const double* x) const;
   // Root mean square of the residuals [N*m]: sqrt(2 J_e / N).

@@ -16,8 +16,19 @@ struct BoxProblem {
   // modify shared state. A non-finite cost counts as the worst possible.
   std::function<double(const double* x)> cost;
 
+  // Optional, for a cost that is a sum of terms over disjoint groups of variables (the
+  // two branches of the Stribeck model): block_of[j] is the group of variable j, groups
+  // numbered 0, 1, ..., and block_cost(b, x) the term of group b at x, so that
+  // cost(x) == block_cost(0, x) + block_cost(1, x) + ... in that order. A minimiser may
+  // then re-evaluate only the groups a new point changed. Thread-safe, as `cost`.
+  std::vector<int> block_of;
+  std::function<double(int block, const double* x)> block_cost;
+
   int Dimension() const { return static_cast<int>(lower.size()); }
-  // Throws std::invalid_argument naming the first bad bound, or a missing cost.
+  // Number of groups: 1 when the cost is not split.
+  int Blocks() const;
+  // Throws std::invalid_argument naming the first bad bound, a missing cost, or a
+  // grouping that does not cover every variable and group.
   void Validate() const;
 };
 
@@ -25,7 +36,7 @@ struct BoxProblem {
 struct MinimizeResult {
   std::vector<double> x;
   double cost = 0.0;
-  std::int64_t evaluations = 0;
+  std::int64_t evaluations = 0;  // cost evaluations, a split cost's terms counted pro rata
   int iterations = 0;                     // generations for the GA
   double seconds = 0.0;                   // wall time
   std::vector<double> best_cost_history;  // best cost after each iteration

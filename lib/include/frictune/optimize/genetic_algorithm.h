@@ -28,8 +28,11 @@ namespace frictune {
 // single-population GA.
 //
 // A child left identical to its parent by crossover and mutation (the elite, and late in
-// a run many others) inherits its parent's cost instead of being evaluated again, so
-// `evaluations` counts the cost calls actually made, at most M T.
+// a run many others) inherits its parent's cost instead of being evaluated again. For a
+// cost split into terms over groups of variables (BoxProblem::block_cost), the same
+// holds term by term: a child whose group of variables equals either parent's keeps that
+// parent's term. `evaluations` counts the cost calls actually made (terms pro rata), at
+// most M T; the search itself is the same with or without the split.
 //
 // Deterministic for a seed: the random stream is drawn on one thread only and the costs
 // are independent of evaluation order, so the result is bit-identical for any number
@@ -66,14 +69,18 @@ class GeneticAlgorithm {
  private:
   struct Workspace {
     std::mt19937_64 rng;
+    int blocks = 1;              // cost terms
+    std::vector<int> block_of;   // cost term of each variable
     std::vector<double> cumulative;
     std::vector<int> parents;
+    std::vector<unsigned char> swapped, kept;
   };
   // One island's next generation: elite, selection, crossover and mutation of the `size`
-  // individuals at `parents_pool` into `children`, with `child_costs` set to the
-  // parent's cost for an unchanged child and NaN for one that must be evaluated.
-  void Breed(const BoxProblem& problem, const double* costs, int size,
-             const double* parents_pool, double* children, double* child_costs, double p_m,
+  // individuals at `parents_pool` (costs `costs`, cost terms `terms`) into `children`,
+  // with `child_terms` set to a parent's value for a term the child inherits unchanged
+  // and NaN for one that must be evaluated.
+  void Breed(const BoxProblem& problem, const double* costs, const double* terms, int size,
+             const double* parents_pool, double* children, double* child_terms, double p_m,
              Workspace* work) const;
   Options options_;
 };
