@@ -199,7 +199,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   work.blocks = problem.Blocks();
   work.block_of = work.blocks > 1 ? problem.block_of : std::vector<int>(d, 0);
   const int blocks = work.blocks;
-  // The cost of term b of individual i, as the problem defines it.
+  // Cost term b at x: the problem's split cost, or its whole cost when it has one term.
   auto term_cost = [&problem, blocks](int b, const double* x) {
     return blocks > 1 ? problem.block_cost(b, x) : problem.cost(x);
   };
