@@ -1,31 +1,14 @@
 #include "frictune/data/drive.h"
 
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
+#include "frictune/validation.h"
 
 namespace frictune {
-namespace {
-
-void RequirePositive(const char* name, double value) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream message;
-    message << name << " must be a finite number > 0, while " << value << " was given";
-    throw std::invalid_argument(message.str());
-  }
-}
-
-}  // namespace
 
 void Drive::Validate() const {
-  RequirePositive("gear ratio i1", gear_ratio);
-  RequirePositive("efficiency eta1", efficiency);
-  if (efficiency > 1.0) {
-    std::ostringstream message;
-    message << "efficiency eta1 must be in (0, 1], while " << efficiency << " was given";
-    throw std::invalid_argument(message.str());
-  }
-  RequirePositive("torque constant kT", torque_constant);
+  RequireAbove("drive.gear_ratio (i1)", gear_ratio, 0.0);
+  RequireAbove("drive.efficiency (eta1)", efficiency, 0.0);
+  RequireInRange("drive.efficiency (eta1)", efficiency, 0.0, 1.0);
+  RequireAbove("drive.torque_constant (kT)", torque_constant, 0.0);
 }
 
 }  // namespace frictune

@@ -19,9 +19,7 @@ const ManipulatorParameters& Validated(const ManipulatorParameters& p) {
 }
 
 const Drive& Validated(const Drive& drive) {
-  RequireAbove("drive.gear_ratio", drive.gear_ratio, 0.0);
-  RequireInRange("drive.efficiency", drive.efficiency, 1e-9, 1.0);
-  RequireAbove("drive.torque_constant", drive.torque_constant, 0.0);
+  drive.Validate();
   return drive;
 }
 

@@ -12,7 +12,8 @@ struct Drive {
   // Joint torque per ampere of motor current [N*m/A].
   double TorquePerAmpere() const { return gear_ratio * efficiency * torque_constant; }
 
-  // Throws std::invalid_argument naming the first value out of range.
+  // Throws std::invalid_argument naming the first value out of range by its
+  // configuration key, e.g. "drive.efficiency (eta1) must be in [0, 1], while 1.5 was given".
   void Validate() const;
 };
 
