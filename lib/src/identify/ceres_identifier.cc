@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "frictune/identify/initial_guess.h"
+#include "frictune/validation.h"
 #include "stribeck_residual.h"
 
 namespace frictune {
@@ -22,15 +23,6 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(CeresIdentifier::Loss loss, double
   return nullptr;
 }
 
-void RequirePositive(const char* name, double value) {
-  if (!(value > 0.0)) {
-    std::ostringstream message;
-    message << "ceres " << name << " must be > 0, while a value of " << value
-            << " was detected";
-    throw std::invalid_argument(message.str());
-  }
-}
-
 }  // namespace
 
 CeresIdentifier::CeresIdentifier(Options options) : options_(options) {
@@ -38,14 +30,10 @@ CeresIdentifier::CeresIdentifier(Options options) : options_(options) {
     throw std::invalid_argument("ceres max_iterations must be >= 1, while a value of " +
                                 std::to_string(options_.max_iterations) + " was detected");
   }
-  RequirePositive("function_tolerance", options_.function_tolerance);
-  RequirePositive("gradient_tolerance", options_.gradient_tolerance);
-  RequirePositive("parameter_tolerance", options_.parameter_tolerance);
-  if (!(options_.loss_scale >= 0.0)) {
-    throw std::invalid_argument("ceres loss_scale must be >= 0 (0 = 1 % of max |torque|), "
-                                "while a value of " + std::to_string(options_.loss_scale) +
-                                " was detected");
-  }
+  RequireAbove("ceres function_tolerance", options_.function_tolerance, 0.0);
+  RequireAbove("ceres gradient_tolerance", options_.gradient_tolerance, 0.0);
+  RequireAbove("ceres parameter_tolerance", options_.parameter_tolerance, 0.0);
+  RequireAtLeast("ceres loss_scale (0 = 1 % of max |torque|)", options_.loss_scale, 0.0);
 }
 
 Fit CeresIdentifier::Identify(const IdentifyProblem& problem) const {
