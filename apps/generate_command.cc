@@ -52,11 +52,8 @@ int RunGenerate(const GenerateOptions& options) {
              << ", kT = " << options.drive.torque_constant << " N*m/A";
   }
   comments.push_back(settings.str());
-  std::string csv = FormatMeasurementsCsv(data, comments);
-  if (options.column == "current") {
-    csv.replace(csv.find("speed,torque"), 12, "speed,current");
-  }
-  WriteFileAtomically(options.output_path, csv);
+  WriteFileAtomically(options.output_path,
+                      FormatMeasurementsCsv(data, comments, options.column));
   std::cout << "wrote " << data.size() << " rows to " << options.output_path << '\n';
   if (!options.json_path.empty()) {
     nlohmann::json params_json;

@@ -189,11 +189,12 @@ Measurements ReadMeasurementsCsv(const std::string& path, const Drive& drive,
 }
 
 std::string FormatMeasurementsCsv(const Measurements& data,
-                                  const std::vector<std::string>& comments) {
+                                  const std::vector<std::string>& comments,
+                                  const std::string& value_column) {
   std::ostringstream text;
   text << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (const auto& comment : comments) text << "# " << comment << '\n';
-  text << "speed,torque";
+  text << "speed," << value_column;
   for (const auto& [name, values] : data.signals) text << ',' << name;
   text << '\n';
   for (std::size_t r = 0; r < data.size(); ++r) {

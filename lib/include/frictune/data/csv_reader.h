@@ -28,8 +28,11 @@ Measurements ReadMeasurementsCsv(const std::string& path, const Drive& drive,
 Measurements ParseMeasurementsCsv(const std::string& text, const std::string& source,
                                   const Drive& drive, std::vector<std::string>* warnings);
 
-// Writes `speed,torque` (and the signals) with a '#' comment block first.
+// Writes `speed` and the torque values under the header `value_column` ("torque", or
+// "current" when they have been converted to amperes), then the signals, with a '#'
+// comment block first.
 std::string FormatMeasurementsCsv(const Measurements& data,
-                                  const std::vector<std::string>& comments);
+                                  const std::vector<std::string>& comments,
+                                  const std::string& value_column = "torque");
 
 }  // namespace frictune
