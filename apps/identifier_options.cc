@@ -1,6 +1,5 @@
 #include "identifier_options.h"
 
-#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -156,12 +155,6 @@ LoadedProblem LoadProblem(const IdentifierSettings& settings) {
   for (const auto& assignment : settings.bounds) problem.bounds.Apply(assignment);
   problem.bounds.Validate();
   return problem;
-}
-
-double MeanAbsTorque(const Measurements& data) {
-  double sum = 0.0;
-  for (double t : data.torque) sum += std::abs(t);
-  return sum / static_cast<double>(data.size());
 }
 
 }  // namespace frictune::cli

@@ -45,6 +45,4 @@ struct LoadedProblem {
 };
 LoadedProblem LoadProblem(const IdentifierSettings& settings);
 
-double MeanAbsTorque(const Measurements& data);
-
 }  // namespace frictune::cli

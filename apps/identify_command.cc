@@ -40,7 +40,7 @@ int RunIdentify(IdentifyOptions options) {
             << " negative speeds)\n"
             << "method: " << options.method << " (" << GaSummary(options.method, settings)
             << "seed " << settings.pipeline.ga.seed << ")\n\n"
-            << FormatFitTable(fit, MeanAbsTorque(data));
+            << FormatFitTable(fit, data.MeanAbsTorque());
   if (!settings.json_path.empty()) {
     nlohmann::json json = FitToJson(fit);
     json["data"] = data.source;

@@ -20,6 +20,13 @@ double Measurements::MaxAbsTorque() const {
   return largest;
 }
 
+double Measurements::MeanAbsTorque() const {
+  if (torque.empty()) return 0.0;
+  double sum = 0.0;
+  for (double t : torque) sum += std::abs(t);
+  return sum / static_cast<double>(torque.size());
+}
+
 double Measurements::MinAbsSpeed() const {
   double smallest = std::numeric_limits<double>::infinity();
   for (double v : speed) smallest = std::min(smallest, std::abs(v));

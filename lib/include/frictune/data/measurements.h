@@ -22,6 +22,8 @@ struct Measurements {
   std::size_t CountNegative() const;
   // Largest |torque| and the smallest and largest |speed|; used to scale default bounds.
   double MaxAbsTorque() const;
+  // Mean |torque| [N*m], the scale an RMS residual is judged against; 0 without rows.
+  double MeanAbsTorque() const;
   double MinAbsSpeed() const;
   double MaxAbsSpeed() const;
 };
