@@ -9,9 +9,6 @@
 namespace frictune {
 namespace {
 
-bool IsStribeckSpeed(int i) {
-  return i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
-}
 bool IsMagnitude(int i) {
   return i == StribeckParameters::kFcPos || i == StribeckParameters::kFsPos ||
          i == StribeckParameters::kFcNeg || i == StribeckParameters::kFsNeg;
@@ -37,7 +34,7 @@ void StribeckBounds::Validate() const {
               << lower[i] << ", " << upper[i] << "] was given";
       throw std::invalid_argument(message.str());
     }
-    if (IsStribeckSpeed(i) && !(lower[i] > 0.0)) {
+    if (StribeckParameters::IsStribeckSpeed(i) && !(lower[i] > 0.0)) {
       message << "lower bound of " << name << " must be > 0 (a Stribeck speed), while "
               << lower[i] << " was given";
       throw std::invalid_argument(message.str());

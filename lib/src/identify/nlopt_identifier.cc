@@ -50,13 +50,10 @@ struct Callback {
   std::int64_t evaluations = 0;
   std::exception_ptr error;
 
-  static bool IsSpeed(int i) {
-    return i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
-  }
-
   void Decode(const double* u) {
     for (std::size_t k = 0; k < free.size(); ++k) {
-      point[free[k]] = IsSpeed(free[k]) ? std::exp(u[k]) : u[k];
+      const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
+      point[free[k]] = log ? std::exp(u[k]) : u[k];
     }
   }
 
@@ -68,7 +65,8 @@ struct Callback {
     const double cost = derivatives->CostAndGradient(point.data(), full);
     for (unsigned k = 0; k < n; ++k) {
       // Chain rule through vs = exp(u).
-      gradient[k] = full[free[k]] * (IsSpeed(free[k]) ? point[free[k]] : 1.0);
+      const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
+      gradient[k] = full[free[k]] * (log ? point[free[k]] : 1.0);
     }
     return cost;
   }
@@ -149,7 +147,7 @@ Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
   std::vector<double> lower(n), upper(n), u(n);
   for (unsigned k = 0; k < n; ++k) {
     const int i = callback.free[k];
-    const bool log = Callback::IsSpeed(i);
+    const bool log = StribeckParameters::IsStribeckSpeed(i);
     lower[k] = log ? std::log(problem.bounds.lower[i]) : problem.bounds.lower[i];
     upper[k] = log ? std::log(problem.bounds.upper[i]) : problem.bounds.upper[i];
     u[k] = log ? std::log(callback.point[i]) : callback.point[i];

@@ -18,7 +18,7 @@ void JointFriction::Validate() const {
   if (!enabled) return;
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
     const std::string name = "friction." + StribeckParameters::Names()[i];
-    if (i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg) {
+    if (StribeckParameters::IsStribeckSpeed(i)) {
       RequireAbove(name, parameters[i], 0.0);
     } else if (i == StribeckParameters::kSigmaPos || i == StribeckParameters::kSigmaNeg) {
       RequireFinite(name, parameters[i]);

@@ -44,6 +44,8 @@ struct StribeckParameters {
   static const std::array<std::string, kSize>& Units();
   // Index of a parameter by name; throws std::invalid_argument for an unknown name.
   static int IndexOf(const std::string& name);
+  // True for vs_pos and vs_neg, the Stribeck speeds: > 0, and spanning decades.
+  static constexpr bool IsStribeckSpeed(int i) { return i == kVsPos || i == kVsNeg; }
 };
 
 // Friction torque [N*m] at joint speed `speed` [rad/s], eq. (25) in the sign convention
