@@ -29,7 +29,8 @@ int RunCompare(CompareOptions options) {
   PrepareRun(&progress, &settings);
   const LoadedProblem problem = LoadProblem(settings);
   const MethodComparison comparison =
-      CompareMethods(problem.data, problem.bounds, methods, settings.pipeline);
+      CompareMethods(problem.data, problem.model, problem.scale, problem.bounds, methods,
+                     settings.pipeline);
 
   const Measurements& data = problem.data;
   std::cout << "frictune compare: " << data.source << " (" << data.size() << " rows: "

@@ -5,8 +5,9 @@
 
 #include "command.h"
 #include "frictune/data/csv_reader.h"
-#include "frictune/data/synthetic.h"
-#include "frictune/report/fit_json.h"
+#include "frictune/data/speed_sweep.h"
+#include "frictune/friction/model_json.h"
+#include "frictune/friction/synthetic.h"
 #include "frictune/report/output_file.h"
 
 namespace frictune::cli {
@@ -25,19 +26,22 @@ struct GenerateOptions {
 };
 
 int RunGenerate(const GenerateOptions& options) {
-  const StribeckParameters params =
+  const ParameterizedModel truth =
       options.params_path.empty()
-          ? StribeckParameters::PaperTable2()
-          : StribeckParametersFromJson(ReadJsonFile(options.params_path), options.params_path);
-  Measurements data = GenerateStribeckSweep(params, ParseSpeedSweep(options.speeds),
-                                            options.noise_sd, options.seed);
+          ? PaperTable2Model()
+          : ParameterizedModelFromJson(ReadJsonFile(options.params_path), options.params_path);
+  PrintWarnings(truth.notes);
+  SyntheticMotion motion;
+  motion.speeds = ParseSpeedSweep(options.speeds);
+  Measurements data = GenerateMeasurements(truth, motion, options.noise_sd, options.seed);
   std::vector<std::string> comments;
   comments.push_back("synthetic constant-speed sweep made by frictune generate");
+  const std::vector<std::string> names = truth.model.ParameterNames();
   std::ostringstream origin;
-  origin << "parameters: " << (options.params_path.empty() ? "preset paper-table2"
-                                                          : options.params_path);
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    origin << (i ? ", " : " (") << StribeckParameters::Names()[i] << " = " << params[i];
+  origin << "model: " << truth.model.Description() << "; parameters: "
+         << (options.params_path.empty() ? "preset paper-table2" : options.params_path);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    origin << (i ? ", " : " (") << names[i] << " = " << truth.params[i];
   }
   comments.push_back(origin.str() + ")");
   std::ostringstream settings;
@@ -57,12 +61,14 @@ int RunGenerate(const GenerateOptions& options) {
   std::cout << "wrote " << data.size() << " rows to " << options.output_path << '\n';
   if (!options.json_path.empty()) {
     nlohmann::json params_json;
-    for (int i = 0; i < StribeckParameters::kSize; ++i) {
-      params_json[StribeckParameters::Names()[i]] = params[i];
-    }
-    const nlohmann::json json = {{"output", options.output_path}, {"rows", data.size()},
-                                 {"params", params_json},         {"noise", options.noise_sd},
-                                 {"speeds", options.speeds},      {"seed", options.seed},
+    for (std::size_t i = 0; i < names.size(); ++i) params_json[names[i]] = truth.params[i];
+    const nlohmann::json json = {{"output", options.output_path},
+                                 {"rows", data.size()},
+                                 {"model", ModelToJson(truth.model)},
+                                 {"params", params_json},
+                                 {"noise", options.noise_sd},
+                                 {"speeds", options.speeds},
+                                 {"seed", options.seed},
                                  {"column", options.column}};
     WriteFileAtomically(options.json_path, json.dump(2) + "\n");
   }

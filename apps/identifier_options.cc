@@ -1,5 +1,6 @@
 #include "identifier_options.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -12,10 +13,23 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   command.add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
   command.add_option("--seed", p.ga.seed, "Random seed (GA and stochastic NLopt algorithms)")
       ->capture_default_str();
+  command.add_option("--add", settings->effects,
+                     "Effects on top of the base model, EFFECT[:option=value][,EFFECT...],\n"
+                     "e.g. quadratic-viscous,position-ripple:harmonics=3 ('frictune effects'\n"
+                     "lists them); the data must have the columns they need")
+      ->check([](const std::string& list) {
+        try {
+          ParseEffectList(list);
+        } catch (const std::invalid_argument& error) {
+          return std::string(error.what());
+        }
+        return std::string();
+      });
   command.add_option("--bound", settings->bounds,
                      "Search bounds of one parameter, NAME=LOWER:UPPER (repeatable);\n"
                      "defaults scale with the data: Fc,Fs in [0, 2 max|torque|],\n"
-                     "vs in [min|speed|/10, 2 max|speed|], sigma in [0, 2 max|torque|/max|speed|]");
+                     "vs in [min|speed|/10, 2 max|speed|], sigma in [0, 2 max|torque|/max|speed|];\n"
+                     "effects' bounds: 'frictune effects'");
   AddDriveOptions(command, &settings->drive);
   command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
@@ -150,10 +164,23 @@ LoadedProblem LoadProblem(const IdentifierSettings& settings) {
   LoadedProblem problem;
   problem.data = ReadMeasurementsCsv(settings.data_path, settings.drive, &problem.warnings);
   CheckIdentifiable(problem.data, &problem.warnings);
+  if (!settings.effects.empty()) problem.model = FrictionModel(ParseEffectList(settings.effects));
+  PrepareModelData(problem.data, problem.model);  // a missing column is an error here
+  problem.scale = ScaleOf(problem.data);
+  problem.model.AdaptTo(problem.scale);
+  for (const ParameterSpec& spec : problem.model.Layout(problem.scale).specs()) {
+    const std::string& signal = spec.needs_variation_of;
+    const auto found = problem.data.signals.find(signal);
+    if (signal.empty() || found == problem.data.signals.end()) continue;
+    const auto [low, high] = std::minmax_element(found->second.begin(), found->second.end());
+    if (*low == *high) {
+      problem.warnings.push_back(problem.data.source + ": the data hold one " + signal + " (" +
+                                 std::to_string(*low) + "), so " + spec.name +
+                                 " cannot be determined; it is flagged in the fit");
+    }
+  }
   PrintWarnings(problem.warnings);
-  problem.bounds = DefaultStribeckBounds(problem.data);
-  for (const auto& assignment : settings.bounds) problem.bounds.Apply(assignment);
-  problem.bounds.Validate();
+  problem.bounds = DefaultBounds(problem.model, problem.scale, settings.bounds);
   return problem;
 }
 

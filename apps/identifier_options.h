@@ -18,13 +18,14 @@ struct IdentifierSettings {
   std::string data_path;
   Drive drive;
   std::vector<std::string> bounds;  // NAME=LOWER:UPPER
+  std::string effects;              // --add EFFECT[,EFFECT...]
   PipelineOptions pipeline;
   std::string json_path;
   bool quiet = false;
 };
 
-// Adds DATA.csv, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and NLopt
-// options.
+// Adds DATA.csv, --add, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and
+// NLopt options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // Before a run: the NLopt seed follows --seed, and the GA reports its progress to
@@ -36,11 +37,15 @@ void PrepareRun(Progress* progress, IdentifierSettings* settings);
 void CheckMethods(const std::string& option, const std::vector<std::string>& methods,
                   const PipelineOptions& options);
 
-// Reads the data (printing its warnings) and builds the search box from the defaults and
-// --bound. Throws DataError or std::invalid_argument.
+// Reads the data (printing its warnings), builds the model from --add and its search box
+// from the defaults and --bound, and warns about effects the data cannot determine (a
+// temperature effect on data at one temperature). Throws DataError or
+// std::invalid_argument.
 struct LoadedProblem {
   Measurements data;
-  StribeckBounds bounds;
+  FrictionModel model;
+  DataScale scale;
+  ParameterBounds bounds;
   std::vector<std::string> warnings;
 };
 LoadedProblem LoadProblem(const IdentifierSettings& settings);

@@ -31,7 +31,7 @@ int RunIdentify(IdentifyOptions options) {
   PrepareRun(&progress, &settings);
   const IdentificationPipeline pipeline(options.method, settings.pipeline);
   const LoadedProblem problem = LoadProblem(settings);
-  Fit fit = pipeline.Identify(problem.data, problem.bounds);
+  Fit fit = pipeline.Identify(problem.data, problem.model, problem.scale, problem.bounds);
   fit.notes.insert(fit.notes.end(), problem.warnings.begin(), problem.warnings.end());
 
   const Measurements& data = problem.data;
@@ -61,15 +61,17 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
       "DATA.csv has a 'speed' column [rad/s] and a 'torque' [N*m] or 'current' [A] column;\n"
       "current becomes torque = i1*eta1*kT*current. Every method minimises J_e of eq. (29)\n"
       "inside the search box and reports each parameter's standard error and 95 % interval,\n"
-      "or why it is poorly identified.\n"
+      "or why it is poorly identified. --add fits effects beside the base model (position\n"
+      "ripple, temperature, payload, inertia, LuGre...; 'frictune effects' lists them).\n"
       "Methods (stages joined by '+'; each refinement starts from the previous result):\n"
       "  ga               the paper's genetic algorithm (global)\n"
-      "  separable        exact global least squares of the base model (microseconds)\n"
+      "  separable        exact global least squares (variable projection; not lugre)\n"
       "  ceres            Ceres nonlinear least squares, autodiff, optional robust loss\n"
       "  nlopt:ALGORITHM  any NLopt algorithm, e.g. nlopt:LN_BOBYQA, nlopt:LD_LBFGS\n"
       "  ga+ceres, ga+nlopt:ALGORITHM, separable+ceres, ...\n"
       "\nExamples:\n  frictune identify data/table2_n100.csv --method separable\n"
-      "  frictune identify data/example_sweep.csv --method ga+ceres --seed 3 --json fit.json");
+      "  frictune identify data/example_sweep.csv --method ga+ceres --seed 3 --json fit.json\n"
+      "  frictune identify log.csv --add position-ripple,quadratic-viscous --method separable");
   command->add_option("--method", options->method,
                       "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
       ->capture_default_str();

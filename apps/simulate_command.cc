@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "command.h"
-#include "frictune/report/fit_json.h"
+#include "frictune/friction/model_json.h"
 #include "frictune/report/output_file.h"
 #include "frictune/sim/config.h"
 #include "frictune/sim/simulation.h"
@@ -58,6 +58,12 @@ int RunSimulate(const SimulateOptions& options) {
   }
   for (const auto& [key, value] : options.flags) ApplyConfigOverride(key + "=" + value, &config);
   for (const std::string& assignment : options.overrides) ApplyConfigOverride(assignment, &config);
+  ResolveFriction(&config);
+  PrintWarnings(config.plant_friction.model.notes);
+  if (config.compensation_friction.enabled &&
+      config.friction_compensation != "model" && config.friction_compensation != "on") {
+    PrintWarnings(config.compensation_friction.model.notes);
+  }
 
   const SimulationResult result = Simulate(config);
   if (!options.csv_path.empty()) {
@@ -96,7 +102,8 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
       ->check(CLI::IsMember(ControllerKinds()));
   flag("--load", "plant.payload", "True payload [kg]");
   flag("--nominal-load", "controller.nominal_payload", "Payload the controller assumes [kg]");
-  flag("--friction", "friction.model", "Plant friction: paper-table2 | none | identify JSON");
+  flag("--friction", "friction.model",
+       "Plant friction: paper-table2 | none | identify JSON (its model, effects included)");
   command
       ->add_option_function<std::string>(
           "--compensation",

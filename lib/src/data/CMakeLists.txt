@@ -1,1 +1,1 @@
-target_sources(frictune PRIVATE drive.cc measurements.cc parse_number.cc csv_reader.cc synthetic.cc)
+target_sources(frictune PRIVATE drive.cc measurements.cc parse_number.cc csv_reader.cc speed_sweep.cc differentiate.cc)

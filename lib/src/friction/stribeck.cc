@@ -1,7 +1,5 @@
 #include "frictune/friction/stribeck.h"
 
-#include <stdexcept>
-
 namespace frictune {
 
 StribeckParameters StribeckParameters::PaperTable2() {
@@ -10,26 +8,31 @@ StribeckParameters StribeckParameters::PaperTable2() {
   return p;
 }
 
-const std::array<std::string, StribeckParameters::kSize>& StribeckParameters::Names() {
-  static const std::array<std::string, kSize> names = {
-      "Fc_pos", "Fs_pos", "vs_pos", "sigma_pos", "Fc_neg", "Fs_neg", "vs_neg", "sigma_neg"};
-  return names;
-}
-
-const std::array<std::string, StribeckParameters::kSize>& StribeckParameters::Units() {
-  static const std::array<std::string, kSize> units = {
-      "N*m", "N*m", "rad/s", "N*m*s/rad", "N*m", "N*m", "rad/s", "N*m*s/rad"};
-  return units;
-}
-
-int StribeckParameters::IndexOf(const std::string& name) {
-  const auto& names = Names();
-  for (int i = 0; i < kSize; ++i) {
-    if (names[i] == name) return i;
+std::vector<ParameterSpec> StribeckParameterSpecs(const DataScale& scale) {
+  const double tau = scale.torque;
+  std::vector<ParameterSpec> specs;
+  for (const ParameterGroup group : {ParameterGroup::kPositive, ParameterGroup::kNegative}) {
+    const bool positive = group == ParameterGroup::kPositive;
+    const char* suffix = positive ? "_pos" : "_neg";
+    const std::string branch = positive ? "positive branch" : "negative branch";
+    ParameterSpec coulomb{std::string("Fc") + suffix, "N*m", "Coulomb torque, " + branch, group};
+    coulomb.minimum = 0.0;
+    coulomb.upper = 2.0 * tau;
+    ParameterSpec breakaway{std::string("Fs") + suffix, "N*m",
+                            "static (breakaway) torque, " + branch, group};
+    breakaway.minimum = 0.0;
+    breakaway.upper = 2.0 * tau;
+    ParameterSpec speed{std::string("vs") + suffix, "rad/s", "Stribeck speed, " + branch, group,
+                        SearchScale::kLog, false};
+    speed.minimum = 0.0;
+    speed.lower = scale.min_speed / 10.0;
+    speed.upper = 2.0 * scale.max_speed;
+    ParameterSpec viscous{std::string("sigma") + suffix, "N*m*s/rad",
+                          "viscous coefficient, " + branch, group};
+    viscous.upper = 2.0 * tau / scale.max_speed;
+    specs.insert(specs.end(), {coulomb, breakaway, speed, viscous});
   }
-  throw std::invalid_argument("unknown Stribeck parameter '" + name +
-                              "' (expected one of Fc_pos, Fs_pos, vs_pos, sigma_pos, Fc_neg, "
-                              "Fs_neg, vs_neg, sigma_neg)");
+  return specs;
 }
 
 }  // namespace frictune

@@ -1,4 +1,5 @@
-target_sources(frictune PRIVATE objective.cc bounds.cc identifier.cc genetic_identifier.cc
-                               initial_guess.cc stribeck_derivatives.cc ceres_identifier.cc
-                               nlopt_identifier.cc separable_identifier.cc uncertainty.cc
-                               pipeline.cc comparison.cc)
+target_sources(frictune PRIVATE model_data.cc position_period.cc objective.cc bounds.cc
+                               identifier.cc genetic_identifier.cc initial_guess.cc
+                               model_derivatives.cc bounded_least_squares.cc
+                               ceres_identifier.cc nlopt_identifier.cc separable_identifier.cc
+                               uncertainty.cc pipeline.cc comparison.cc)

@@ -1,12 +1,14 @@
 #include "frictune/identify/ceres_identifier.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "frictune/identify/initial_guess.h"
 #include "frictune/validation.h"
-#include "stribeck_residual.h"
+#include "model_residual.h"
 
 namespace frictune {
 namespace {
@@ -37,27 +39,35 @@ CeresIdentifier::CeresIdentifier(Options options) : options_(options) {
 }
 
 Fit CeresIdentifier::Identify(const IdentifyProblem& problem) const {
-  problem.bounds.Validate();
-  const Measurements& data = *problem.data;
-  const StribeckParameters start = problem.start ? ClampToBounds(*problem.start, problem.bounds)
-                                                 : DataDerivedGuess(data, problem.bounds);
-  const double scale =
-      options_.loss_scale > 0.0 ? options_.loss_scale : 0.01 * data.MaxAbsTorque();
+  const ParameterLayout layout = problem.model.Layout(DataScale{});
+  layout.Validate(problem.bounds);
+  const ModelData& data = *problem.data;
+  std::vector<double> params =
+      problem.start ? ClampToBounds(*problem.start, problem.bounds)
+                    : DataDerivedGuess(problem.model, data, problem.bounds);
+  double max_torque = 0.0;
+  for (double t : data.torque) max_torque = std::max(max_torque, std::abs(t));
+  const double scale = options_.loss_scale > 0.0 ? options_.loss_scale : 0.01 * max_torque;
   const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(options_.loss, scale);
+  if (loss && problem.model.IsDynamic()) {
+    throw std::invalid_argument("a robust loss weighs rows one by one, but the lugre model's "
+                                "rows share one state along the log: use --loss none");
+  }
 
-  Fit fit;
-  fit.method = Name();
-  fit.params = start;
-  fit.bounds = problem.bounds;
-  ceres::Problem ceres_problem(internal::StribeckProblemOptions());
-  internal::AddStribeckResiduals(data, fit.params.data(), loss.get(), &ceres_problem);
-  for (double* block : {fit.params.data(), fit.params.data() + 4}) {
-    if (!ceres_problem.HasParameterBlock(block)) continue;
-    const int offset = static_cast<int>(block - fit.params.data());
-    for (int k = 0; k < 4; ++k) {
-      ceres_problem.SetParameterLowerBound(block, k, problem.bounds.lower[offset + k]);
-      ceres_problem.SetParameterUpperBound(block, k, problem.bounds.upper[offset + k]);
-    }
+  ceres::Problem ceres_problem(internal::ModelProblemOptions());
+  internal::AddModelResiduals(&problem.model, &data, params.data(), loss.get(), &ceres_problem);
+  for (int i = 0; i < layout.size(); ++i) {
+    ceres_problem.SetParameterLowerBound(params.data(), i, problem.bounds.lower[i]);
+    ceres_problem.SetParameterUpperBound(params.data(), i, problem.bounds.upper[i]);
+  }
+  // The parameters of a branch without data stay where they are.
+  const std::vector<bool> fitted = FittedParameters(layout, data);
+  std::vector<int> held;
+  for (int i = 0; i < layout.size(); ++i) {
+    if (!fitted[i]) held.push_back(i);
+  }
+  if (!held.empty()) {
+    ceres_problem.SetManifold(params.data(), new ceres::SubsetManifold(layout.size(), held));
   }
 
   ceres::Solver::Options solver;
@@ -89,6 +99,7 @@ Fit CeresIdentifier::Identify(const IdentifyProblem& problem) const {
   stage.initial_cost = summary.initial_cost;
   stage.final_cost = summary.final_cost;
 
+  Fit fit = ScoredFit(problem, Name(), std::move(params));
   if (!loss) {
     for (const auto& iteration : summary.iterations) {
       if (iteration.step_is_successful) fit.cost_history.push_back(iteration.cost);
@@ -97,7 +108,6 @@ Fit CeresIdentifier::Identify(const IdentifyProblem& problem) const {
   if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE) {
     fit.notes.push_back("ceres failed: " + summary.message);
   }
-  ScoreFit(data, &fit);
   RecordStage(stage, &fit);
   return fit;
 }

@@ -29,7 +29,8 @@ std::vector<std::string> ParseMethodList(const std::string& list) {
   return methods;
 }
 
-MethodComparison CompareMethods(const Measurements& data, const StribeckBounds& bounds,
+MethodComparison CompareMethods(const Measurements& data, const FrictionModel& model,
+                                const DataScale& scale, const ParameterBounds& bounds,
                                 const std::vector<std::string>& methods,
                                 const PipelineOptions& options) {
   if (methods.empty()) throw std::invalid_argument("no methods to compare");
@@ -37,7 +38,7 @@ MethodComparison CompareMethods(const Measurements& data, const StribeckBounds& 
   for (const auto& method : methods) pipelines.emplace_back(method, options);
   MethodComparison comparison;
   for (const auto& pipeline : pipelines) {
-    comparison.fits.push_back(pipeline.Identify(data, bounds));
+    comparison.fits.push_back(pipeline.Identify(data, model, scale, bounds));
     if (comparison.fits.back().cost < comparison.fits[comparison.best].cost) {
       comparison.best = comparison.fits.size() - 1;
     }

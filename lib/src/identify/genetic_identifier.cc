@@ -1,39 +1,53 @@
 #include "frictune/identify/genetic_identifier.h"
 
-#include <cmath>
+#include <array>
+#include <stdexcept>
 
 #include "frictune/identify/objective.h"
 
 namespace frictune {
+namespace {
+
+// Parameters of the largest model (the base, every effect, eight ripple harmonics) fit
+// on the stack of each cost call.
+constexpr int kMaxParameters = 64;
+
+}  // namespace
 
 Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
-  problem.bounds.Validate();
-  const StribeckObjective objective(*problem.data);
-  BoxProblem box;
-  box.lower.assign(problem.bounds.lower.values.begin(), problem.bounds.lower.values.end());
-  box.upper.assign(problem.bounds.upper.values.begin(), problem.bounds.upper.values.end());
-  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
-    box.lower[i] = std::log(box.lower[i]);
-    box.upper[i] = std::log(box.upper[i]);
+  const ParameterLayout layout = problem.model.Layout(DataScale{});
+  layout.Validate(problem.bounds);
+  if (layout.size() > kMaxParameters) {
+    throw std::invalid_argument("the GA handles models of up to " +
+                                std::to_string(kMaxParameters) + " parameters");
   }
-  box.cost = [&objective](const double* z) { return objective.CostWithLogStribeckSpeeds(z); };
-  // The branches are independent terms of J_e: a child keeps a parent's branch term when
-  // it inherits that branch's four genes unchanged.
-  box.block_of = {0, 0, 0, 0, 1, 1, 1, 1};
-  box.block_cost = [&objective](int branch, const double* z) {
-    return objective.BranchCostWithLogStribeckSpeed(branch, z);
+  const ModelObjective objective(problem.model, *problem.data);
+  // The GA searches the layout's coordinates: ln vs for the Stribeck speeds (they span
+  // decades), the value itself elsewhere.
+  BoxProblem box;
+  box.lower = layout.ToSearch(problem.bounds.lower);
+  box.upper = layout.ToSearch(problem.bounds.upper);
+  box.cost = [&objective, &layout](const double* z) {
+    std::array<double, kMaxParameters> p;
+    layout.FromSearch(z, p.data());
+    return objective.Cost(p.data());
   };
+  // With no shared parameter the branches are independent terms of J_e: a child keeps a
+  // parent's branch term when it inherits that branch's genes unchanged.
+  if (objective.Blocks() > 1) {
+    box.block_of = layout.CostBlocks();
+    box.block_cost = [&objective, &layout](int branch, const double* z) {
+      std::array<double, kMaxParameters> p;
+      layout.FromSearch(z, p.data());
+      return objective.BlockCost(branch, p.data());
+    };
+  }
 
   const MinimizeResult result = algorithm_.Minimize(box);
-  Fit fit;
-  fit.method = Name();
-  std::copy(result.x.begin(), result.x.end(), fit.params.values.begin());
-  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
-    fit.params[i] = std::exp(fit.params[i]);
-  }
-  fit.bounds = problem.bounds;
+  std::vector<double> params(layout.size());
+  layout.FromSearch(result.x.data(), params.data());
+  Fit fit = ScoredFit(problem, Name(), std::move(params));
   fit.cost_history = result.best_cost_history;
-  ScoreFit(*problem.data, &fit);
   FitStage stage;
   stage.method = Name();
   stage.termination = result.termination;

@@ -60,29 +60,29 @@ void GuessBranch(std::vector<std::pair<double, double>> rows, double* p) {
 
 }  // namespace
 
-StribeckParameters ClampToBounds(const StribeckParameters& start, const StribeckBounds& bounds) {
-  StribeckParameters clamped;
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+std::vector<double> ClampToBounds(const std::vector<double>& start, const ParameterBounds& bounds) {
+  std::vector<double> clamped(start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) {
     clamped[i] = std::clamp(start[i], bounds.lower[i], bounds.upper[i]);
   }
   return clamped;
 }
 
-StribeckParameters DataDerivedGuess(const Measurements& data, const StribeckBounds& bounds) {
-  StribeckParameters guess;
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    guess[i] = 0.5 * (bounds.lower[i] + bounds.upper[i]);
-  }
-  std::vector<std::pair<double, double>> positive, negative;
+std::vector<double> DataDerivedGuess(const FrictionModel& model, const ModelData& data,
+                                     const ParameterBounds& bounds) {
+  std::vector<double> guess = model.Layout(DataScale{}).InitialPoint(bounds);
+  std::vector<std::pair<double, double>> rows[2];
   for (std::size_t i = 0; i < data.size(); ++i) {
-    if (data.speed[i] > 0.0) {
-      positive.emplace_back(data.speed[i], data.torque[i]);
+    const double v = data.samples[i].speed;
+    if (v > 0.0) {
+      rows[0].emplace_back(v, data.torque[i]);
     } else {
-      negative.emplace_back(-data.speed[i], -data.torque[i]);
+      rows[1].emplace_back(-v, -data.torque[i]);
     }
   }
-  if (!positive.empty()) GuessBranch(positive, guess.data());
-  if (!negative.empty()) GuessBranch(negative, guess.data() + 4);
+  for (int b = 0; b < 2; ++b) {
+    if (!rows[b].empty()) GuessBranch(rows[b], guess.data() + StribeckParameters::kPerBranch * b);
+  }
   return ClampToBounds(guess, bounds);
 }
 

@@ -12,7 +12,7 @@
 
 #include "frictune/identify/initial_guess.h"
 #include "frictune/identify/objective.h"
-#include "frictune/identify/stribeck_derivatives.h"
+#include "frictune/identify/model_derivatives.h"
 
 namespace frictune {
 namespace {
@@ -38,22 +38,25 @@ struct OptDeleter {
 };
 using Opt = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
 
-// The cost as NLopt sees it: u holds the free parameters, with each Stribeck speed as
-// log(vs). Anything thrown inside is caught here, recorded and turned into a forced
-// stop, because an exception must not unwind through NLopt's C frames.
+// The cost as NLopt sees it: u holds the free parameters in the layout's search
+// coordinates (ln vs for the Stribeck speeds). Anything thrown inside is caught here,
+// recorded and turned into a forced stop, because an exception must not unwind through
+// NLopt's C frames.
 struct Callback {
-  const StribeckObjective* objective = nullptr;
-  const StribeckDerivatives* derivatives = nullptr;
-  StribeckParameters point;   // the full parameter vector, fixed entries as started
+  const ModelObjective* objective = nullptr;
+  const ModelDerivatives* derivatives = nullptr;
+  const ParameterLayout* layout = nullptr;
+  std::vector<double> point;  // the full parameter vector, fixed entries as started
   std::vector<int> free;      // index into `point` of each u
   nlopt_opt opt = nullptr;    // the optimiser running, to stop it
   std::int64_t evaluations = 0;
   std::exception_ptr error;
 
+  bool IsLog(int i) const { return (*layout)[i].scale == SearchScale::kLog; }
+
   void Decode(const double* u) {
     for (std::size_t k = 0; k < free.size(); ++k) {
-      const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
-      point[free[k]] = log ? std::exp(u[k]) : u[k];
+      point[free[k]] = IsLog(free[k]) ? std::exp(u[k]) : u[k];
     }
   }
 
@@ -61,12 +64,11 @@ struct Callback {
     ++evaluations;
     Decode(u);
     if (!gradient) return objective->Cost(point.data());
-    double full[StribeckParameters::kSize];
-    const double cost = derivatives->CostAndGradient(point.data(), full);
+    std::vector<double> full(point.size());
+    const double cost = derivatives->CostAndGradient(point.data(), full.data());
     for (unsigned k = 0; k < n; ++k) {
-      // Chain rule through vs = exp(u).
-      const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
-      gradient[k] = full[free[k]] * (log ? point[free[k]] : 1.0);
+      // Chain rule through p = exp(u) on a log scale.
+      gradient[k] = full[free[k]] * (IsLog(free[k]) ? point[free[k]] : 1.0);
     }
     return cost;
   }
@@ -129,29 +131,33 @@ NloptIdentifier::NloptIdentifier(Options options) : options_(std::move(options))
 }
 
 Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
-  problem.bounds.Validate();
-  const Measurements& data = *problem.data;
-  const StribeckObjective objective(data);
-  const StribeckDerivatives derivatives(data);
+  const ParameterLayout layout = problem.model.Layout(DataScale{});
+  layout.Validate(problem.bounds);
+  const ModelData& data = *problem.data;
+  const ModelObjective objective(problem.model, data);
+  const ModelDerivatives derivatives(problem.model, data);
   const auto started = std::chrono::steady_clock::now();
 
   Callback callback;
   callback.objective = &objective;
   callback.derivatives = &derivatives;
+  callback.layout = &layout;
   callback.point = problem.start ? ClampToBounds(*problem.start, problem.bounds)
-                                 : DataDerivedGuess(data, problem.bounds);
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    if (i < 4 ? objective.HasPositive() : objective.HasNegative()) callback.free.push_back(i);
+                                 : DataDerivedGuess(problem.model, data, problem.bounds);
+  const std::vector<bool> fitted = FittedParameters(layout, data);
+  for (int i = 0; i < layout.size(); ++i) {
+    if (fitted[i]) callback.free.push_back(i);
   }
   const unsigned n = static_cast<unsigned>(callback.free.size());
+  const std::vector<double> lower_all = layout.ToSearch(problem.bounds.lower);
+  const std::vector<double> upper_all = layout.ToSearch(problem.bounds.upper);
+  const std::vector<double> start_all = layout.ToSearch(callback.point);
   std::vector<double> lower(n), upper(n), u(n);
   for (unsigned k = 0; k < n; ++k) {
     const int i = callback.free[k];
-    const bool log = StribeckParameters::IsStribeckSpeed(i);
-    lower[k] = log ? std::log(problem.bounds.lower[i]) : problem.bounds.lower[i];
-    upper[k] = log ? std::log(problem.bounds.upper[i]) : problem.bounds.upper[i];
-    u[k] = log ? std::log(callback.point[i]) : callback.point[i];
-    u[k] = std::min(std::max(u[k], lower[k]), upper[k]);
+    lower[k] = lower_all[i];
+    upper[k] = upper_all[i];
+    u[k] = std::min(std::max(start_all[i], lower[k]), upper[k]);
   }
   const double initial_cost = objective.Cost(callback.point.data());
 
@@ -175,11 +181,8 @@ Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
   if (callback.error) std::rethrow_exception(callback.error);
   if (result == NLOPT_INVALID_ARGS) Check(result, opt.get(), options_.algorithm.c_str());
 
-  Fit fit;
-  fit.method = Name();
   callback.Decode(u.data());
-  fit.params = callback.point;
-  fit.bounds = problem.bounds;
+  Fit fit = ScoredFit(problem, Name(), callback.point);
   FitStage stage;
   stage.method = Name();
   stage.termination = nlopt_result_to_string(result);
@@ -189,7 +192,6 @@ Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   stage.initial_cost = initial_cost;
   if (result < 0) fit.notes.push_back("NLopt stopped with " + stage.termination);
-  ScoreFit(data, &fit);
   stage.final_cost = fit.cost;
   RecordStage(stage, &fit);
   return fit;

@@ -40,6 +40,7 @@ IdentificationPipeline::IdentificationPipeline(const std::string& method,
                                   "the first stage (e.g. " + stage + "+ceres)");
     }
     has_ceres = has_ceres || stage == "ceres";
+    stage_names_.push_back(stage);
     stages_.push_back(MakeStage(stage, options));
     if (end == std::string::npos) break;
     begin = end + 1;
@@ -51,11 +52,20 @@ IdentificationPipeline::IdentificationPipeline(const std::string& method,
   }
 }
 
-Fit IdentificationPipeline::Identify(const Measurements& data,
-                                     const StribeckBounds& bounds) const {
+Fit IdentificationPipeline::Identify(const Measurements& data, FrictionModel model,
+                                     const DataScale& scale,
+                                     const ParameterBounds& bounds) const {
   const auto started = std::chrono::steady_clock::now();
+  model.AdaptTo(scale);
+  for (const std::string& stage : stage_names_) {
+    if (stage == "separable" && !SeparableInapplicability(model).empty()) {
+      throw std::invalid_argument(SeparableInapplicability(model));
+    }
+  }
+  const ModelData prepared = PrepareModelData(data, model);
   IdentifyProblem problem;
-  problem.data = &data;
+  problem.data = &prepared;
+  problem.model = model;
   problem.bounds = bounds;
   Fit fit;
   for (const auto& stage : stages_) {
@@ -73,7 +83,7 @@ Fit IdentificationPipeline::Identify(const Measurements& data,
   }
   fit.method = method_;
   fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (uncertainty_) fit.uncertainty = EstimateUncertainty(data, fit.params, bounds);
+  if (uncertainty_) fit.uncertainty = EstimateUncertainty(model, prepared, fit.params, bounds);
   return fit;
 }
 

@@ -1,5 +1,7 @@
 #include "frictune/identify/separable_identifier.h"
 
+#include <nlopt.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,137 +12,69 @@
 #include <Eigen/Dense>
 #include <boost/math/tools/minima.hpp>
 
+#include "frictune/identify/bounded_least_squares.h"
+
 namespace frictune {
 namespace {
 
-// One branch: speeds and torques as magnitudes in the branch's direction, the sums that
-// do not depend on vs, and the box of its linear parameters theta = (Fc, Fs, sigma).
-struct Branch {
-  Eigen::ArrayXd speed, torque, minus_speed_squared;
-  double rows = 0.0, sum_speed = 0.0, sum_speed_squared = 0.0, sum_torque = 0.0,
-         sum_speed_torque = 0.0, sum_torque_squared = 0.0;
-  Eigen::Vector3d lower, upper;
-};
-
-// At most 3 x 3, on the stack: the solve runs 27 times per Stribeck speed.
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-
-struct LinearFit {
-  Eigen::Vector3d theta = Eigen::Vector3d::Zero();
-  double cost = std::numeric_limits<double>::infinity();  // 1/2 sum e^2 of the branch
-};
-
-// Exact minimum of 1/2 |A theta - t|^2 over lower <= theta <= upper, with the normal
-// equations G = A^T A and b = A^T t. The problem is convex, so its minimum is the
-// unconstrained minimum of some face of the box: every face (each variable free, at its
-// lower or at its upper bound: 27 of them) is solved and the best feasible one kept. A
-// face whose free subsystem is singular is skipped: its minimum is also reached on a
-// smaller face, where the direction that does not matter is pinned to a bound.
-LinearFit BoundedLeastSquares(const Eigen::Matrix3d& G, const Eigen::Vector3d& b,
-                              double torque_squares, const Eigen::Vector3d& lower,
-                              const Eigen::Vector3d& upper) {
-  auto cost_of = [&](const Eigen::Vector3d& theta) {
-    return 0.5 * (torque_squares - 2.0 * b.dot(theta) + theta.dot(G * theta));
-  };
-  LinearFit best;
-  for (int face = 0; face < 27; ++face) {
-    int state[3] = {face % 3, face / 3 % 3, face / 9};  // 0 free, 1 at lower, 2 at upper
-    Eigen::Vector3d theta;
-    int free_index[3];
-    int free_count = 0;
-    for (int k = 0; k < 3; ++k) {
-      if (state[k] == 0) {
-        free_index[free_count++] = k;
-        theta[k] = 0.0;
-      } else {
-        theta[k] = state[k] == 1 ? lower[k] : upper[k];
-      }
-    }
-    if (free_count > 0) {
-      SmallMatrix Gff(free_count, free_count);
-      SmallVector rhs(free_count);
-      for (int r = 0; r < free_count; ++r) {
-        rhs[r] = b[free_index[r]];
-        for (int k = 0; k < 3; ++k) {
-          if (state[k] != 0) rhs[r] -= G(free_index[r], k) * theta[k];
-        }
-        for (int c = 0; c < free_count; ++c) Gff(r, c) = G(free_index[r], free_index[c]);
-      }
-      const Eigen::LDLT<SmallMatrix> ldlt(Gff);
-      const double smallest_pivot = ldlt.vectorD().cwiseAbs().minCoeff();
-      if (ldlt.info() != Eigen::Success || !(smallest_pivot > 1e-13 * G.diagonal().maxCoeff())) {
-        continue;
-      }
-      const SmallVector solution = ldlt.solve(rhs);
-      bool feasible = true;
-      for (int r = 0; r < free_count; ++r) {
-        const int k = free_index[r];
-        theta[k] = solution[r];
-        feasible = feasible && theta[k] >= lower[k] && theta[k] <= upper[k];
-      }
-      if (!feasible) continue;
-    }
-    const double cost = cost_of(theta);
-    if (cost < best.cost) {
-      best.theta = theta;
-      best.cost = cost;
-    }
-    // The unconstrained minimum, when inside the box, is the constrained one.
-    if (face == 0 && free_count == 3) return best;
-  }
-  return best;
-}
-
-// Profile of the branch's J_e over the Stribeck speed: the best linear fit at vs. The
-// normal equations of the columns [1 - g, g, v] need only four sums over g; the rest
-// are fixed per branch.
-LinearFit Profile(const Branch& branch, double vs) {
-  const Eigen::ArrayXd g = (branch.minus_speed_squared * (1.0 / (vs * vs))).exp();
-  const double sum_g = g.sum(), sum_gg = g.square().sum();
-  const double sum_gv = (g * branch.speed).sum(), sum_gt = (g * branch.torque).sum();
-  Eigen::Matrix3d G;
-  G(0, 0) = branch.rows - 2.0 * sum_g + sum_gg;
-  G(0, 1) = sum_g - sum_gg;
-  G(0, 2) = branch.sum_speed - sum_gv;
-  G(1, 1) = sum_gg;
-  G(1, 2) = sum_gv;
-  G(2, 2) = branch.sum_speed_squared;
-  G(1, 0) = G(0, 1);
-  G(2, 0) = G(0, 2);
-  G(2, 1) = G(1, 2);
-  const Eigen::Vector3d b(branch.sum_torque - sum_gt, sum_gt, branch.sum_speed_torque);
-  LinearFit fit = BoundedLeastSquares(G, b, branch.sum_torque_squared, branch.lower, branch.upper);
-  // The quadratic form ranks the faces, but it cancels sum |T|^2 down to J_e (a factor
-  // of 1e5 on the Table 2 sweep); the residuals themselves give the profile Brent
-  // minimises to full precision.
-  fit.cost = 0.5 * (branch.torque - fit.theta[0] * (1.0 - g) - fit.theta[1] * g -
-                    fit.theta[2] * branch.speed)
-                       .square()
-                       .sum();
-  return fit;
-}
-
-struct BranchResult {
-  double params[4];
+// One variable-projection problem: rows, the model's parameters split into the
+// non-linear ones searched and the linear ones solved, and the box.
+struct Projection {
+  const FrictionModel* model = nullptr;
+  const ModelData* data = nullptr;
+  std::vector<std::size_t> rows;
+  std::vector<int> nonlinear, linear;
+  std::vector<bool> log_scale;  // of each non-linear parameter
+  Eigen::VectorXd lower, upper;  // of the linear ones
+  std::vector<double> point;     // the full vector; entries outside the problem held
   std::int64_t evaluations = 0;
+
+  // J_e over the rows at the non-linear parameters u (search coordinates), with the
+  // best linear ones written into `point`.
+  double Profile(const double* u) {
+    ++evaluations;
+    for (std::size_t k = 0; k < nonlinear.size(); ++k) {
+      point[nonlinear[k]] = log_scale[k] ? std::exp(u[k]) : u[k];
+    }
+    const int m = static_cast<int>(linear.size());
+    const auto n = static_cast<Eigen::Index>(rows.size());
+    // The torque is linear in the linear parameters: column j is the torque with the
+    // j-th one at 1 less the torque with all at 0.
+    Eigen::MatrixXd A(n, m);
+    Eigen::VectorXd b(n);
+    for (int j = 0; j < m; ++j) point[linear[j]] = 0.0;
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const FrictionSample& sample = data->samples[rows[r]];
+      const double offset = model->Torque(point.data(), sample);
+      b[r] = data->torque[rows[r]] - offset;
+      for (int j = 0; j < m; ++j) {
+        point[linear[j]] = 1.0;
+        A(r, j) = model->Torque(point.data(), sample) - offset;
+        point[linear[j]] = 0.0;
+      }
+    }
+    const Eigen::MatrixXd G = A.transpose() * A;
+    const Eigen::VectorXd g = A.transpose() * b;
+    const Eigen::VectorXd theta = BoundedLeastSquares(G, g, lower, upper);
+    for (int j = 0; j < m; ++j) point[linear[j]] = theta[j];
+    // The residuals themselves, not the quadratic form, which cancels sum |T|^2 down to
+    // J_e and would lose digits Brent needs.
+    return 0.5 * (b - A * theta).squaredNorm();
+  }
 };
 
-BranchResult SolveBranch(const Branch& branch, double vs_lower, double vs_upper,
-                         const SeparableIdentifier::Options& options) {
-  BranchResult result;
+// Brent's method on the one non-linear parameter: a scan, then every local minimum.
+void MinimizeOne(Projection* projection, double lower, double upper,
+                 const SeparableIdentifier::Options& options) {
   const int n = options.scan_points;
-  const double log_lower = std::log(vs_lower), log_upper = std::log(vs_upper);
-  const double step = (log_upper - log_lower) / (n - 1);
+  const double step = (upper - lower) / (n - 1);
   std::vector<double> scan(n);
-  for (int k = 0; k < n; ++k) scan[k] = Profile(branch, std::exp(log_lower + k * step)).cost;
-  result.evaluations = n;
-
-  auto profile_cost = [&](double log_vs) {
-    ++result.evaluations;
-    return Profile(branch, std::exp(log_vs)).cost;
-  };
-  double best_log_vs = log_lower;
+  for (int k = 0; k < n; ++k) {
+    const double u = lower + k * step;
+    scan[k] = projection->Profile(&u);
+  }
+  auto profile = [projection](double u) { return projection->Profile(&u); };
+  double best_u = lower;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
     // Strict on the left, so a plateau (vs far below or above every speed, where the
@@ -148,32 +82,81 @@ BranchResult SolveBranch(const Branch& branch, double vs_lower, double vs_upper,
     const bool left_higher = k == 0 || scan[k] < scan[k - 1];
     const bool right_higher = k == n - 1 || scan[k] <= scan[k + 1];
     if (!(left_higher && right_higher)) continue;
-    double log_vs = log_lower + k * step;
+    double u = lower + k * step;
     double cost = scan[k];
-    const double from = log_lower + std::max(k - 1, 0) * step;
-    const double to = log_lower + std::min(k + 1, n - 1) * step;
     std::uintmax_t iterations = options.brent_iterations;
     const auto [x, f] = boost::math::tools::brent_find_minima(
-        profile_cost, from, to, std::numeric_limits<double>::digits / 2, iterations);
+        profile, lower + std::max(k - 1, 0) * step, lower + std::min(k + 1, n - 1) * step,
+        std::numeric_limits<double>::digits / 2, iterations);
     if (f < cost) {
-      log_vs = x;
+      u = x;
       cost = f;
     }
     if (cost < best_cost) {
       best_cost = cost;
-      best_log_vs = log_vs;
+      best_u = u;
     }
   }
-  const double vs = std::exp(best_log_vs);
-  const LinearFit linear = Profile(branch, vs);
-  result.params[0] = linear.theta[0];
-  result.params[1] = linear.theta[1];
-  result.params[2] = vs;
-  result.params[3] = linear.theta[2];
-  return result;
+  projection->Profile(&best_u);
+}
+
+double BobyqaProfile(unsigned, const double* u, double*, void* data) {
+  return static_cast<Projection*>(data)->Profile(u);
+}
+
+// A grid over several non-linear parameters, then BOBYQA from the best grid points.
+void MinimizeSeveral(Projection* projection, const std::vector<double>& lower,
+                     const std::vector<double>& upper,
+                     const SeparableIdentifier::Options& options) {
+  const int dims = static_cast<int>(lower.size());
+  const int per_axis = std::max(
+      3, static_cast<int>(std::floor(std::pow(options.scan_points, 1.0 / dims) + 1e-9)));
+  std::vector<std::pair<double, std::vector<double>>> grid;
+  std::vector<int> index(dims, 0);
+  std::vector<double> u(dims);
+  while (true) {
+    for (int d = 0; d < dims; ++d) {
+      u[d] = lower[d] + (upper[d] - lower[d]) * (index[d] + 0.5) / per_axis;
+    }
+    grid.emplace_back(projection->Profile(u.data()), u);
+    int d = 0;
+    while (d < dims && ++index[d] == per_axis) index[d++] = 0;
+    if (d == dims) break;
+  }
+  const int starts = std::min<int>(options.polish_starts, static_cast<int>(grid.size()));
+  std::partial_sort(grid.begin(), grid.begin() + starts, grid.end(),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::vector<double> best;
+  for (int s = 0; s < starts; ++s) {
+    std::vector<double> x = grid[s].second;
+    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(dims));
+    nlopt_set_lower_bounds(opt, lower.data());
+    nlopt_set_upper_bounds(opt, upper.data());
+    nlopt_set_min_objective(opt, &BobyqaProfile, projection);
+    nlopt_set_xtol_rel(opt, 1e-10);
+    nlopt_set_ftol_rel(opt, 1e-15);
+    nlopt_set_maxeval(opt, 2000);
+    double cost = grid[s].first;
+    nlopt_optimize(opt, x.data(), &cost);
+    nlopt_destroy(opt);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = x;
+    }
+  }
+  projection->Profile(best.data());
 }
 
 }  // namespace
+
+std::string SeparableInapplicability(const FrictionModel& model) {
+  if (model.IsDynamic()) {
+    return "separable does not apply to the lugre model: its bristle state depends on every "
+           "parameter, so none enters linearly; use ga+ceres";
+  }
+  return {};
+}
 
 SeparableIdentifier::SeparableIdentifier(Options options) : options_(options) {
   if (options_.scan_points < 3) {
@@ -184,55 +167,87 @@ SeparableIdentifier::SeparableIdentifier(Options options) : options_(options) {
     throw std::invalid_argument("separable brent_iterations must be >= 1, while a value of " +
                                 std::to_string(options_.brent_iterations) + " was detected");
   }
+  if (options_.polish_starts < 1) {
+    throw std::invalid_argument("separable polish_starts must be >= 1, while a value of " +
+                                std::to_string(options_.polish_starts) + " was detected");
+  }
 }
 
 Fit SeparableIdentifier::Identify(const IdentifyProblem& problem) const {
-  problem.bounds.Validate();
+  const std::string reason = SeparableInapplicability(problem.model);
+  if (!reason.empty()) throw std::invalid_argument(reason);
+  const ParameterLayout layout = problem.model.Layout(DataScale{});
+  layout.Validate(problem.bounds);
   const auto started = std::chrono::steady_clock::now();
-  const Measurements& data = *problem.data;
-  const StribeckBounds& bounds = problem.bounds;
-  Fit fit;
-  fit.method = Name();
-  fit.bounds = bounds;
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    fit.params[i] = 0.5 * (bounds.lower[i] + bounds.upper[i]);
+  const ModelData& data = *problem.data;
+  const std::vector<double> lower_search = layout.ToSearch(problem.bounds.lower);
+  const std::vector<double> upper_search = layout.ToSearch(problem.bounds.upper);
+  std::vector<double> params = layout.InitialPoint(problem.bounds);
+  const std::vector<bool> fitted = FittedParameters(layout, data);
+
+  // The branches apart when nothing is shared, else one problem over every row.
+  std::vector<std::vector<ParameterGroup>> parts;
+  if (layout.HasShared()) {
+    parts.push_back({ParameterGroup::kPositive, ParameterGroup::kNegative, ParameterGroup::kShared});
+  } else {
+    parts.push_back({ParameterGroup::kPositive});
+    parts.push_back({ParameterGroup::kNegative});
   }
+  std::int64_t evaluations = 0;
+  for (const auto& groups : parts) {
+    Projection projection;
+    projection.model = &problem.model;
+    projection.data = &data;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      const ParameterGroup branch =
+          data.samples[i].speed > 0.0 ? ParameterGroup::kPositive : ParameterGroup::kNegative;
+      if (std::find(groups.begin(), groups.end(), branch) != groups.end()) {
+        projection.rows.push_back(i);
+      }
+    }
+    if (projection.rows.empty()) continue;
+    std::vector<double> lower, upper, linear_lower, linear_upper;
+    for (int i = 0; i < layout.size(); ++i) {
+      if (!fitted[i] ||
+          std::find(groups.begin(), groups.end(), layout[i].group) == groups.end()) {
+        continue;
+      }
+      if (layout[i].linear) {
+        projection.linear.push_back(i);
+        linear_lower.push_back(problem.bounds.lower[i]);
+        linear_upper.push_back(problem.bounds.upper[i]);
+      } else {
+        projection.nonlinear.push_back(i);
+        projection.log_scale.push_back(layout[i].scale == SearchScale::kLog);
+        lower.push_back(lower_search[i]);
+        upper.push_back(upper_search[i]);
+      }
+    }
+    projection.lower = Eigen::Map<Eigen::VectorXd>(linear_lower.data(), linear_lower.size());
+    projection.upper = Eigen::Map<Eigen::VectorXd>(linear_upper.data(), linear_upper.size());
+    projection.point = params;
+    if (projection.nonlinear.empty()) {
+      projection.Profile(nullptr);
+    } else if (projection.nonlinear.size() == 1) {
+      MinimizeOne(&projection, lower[0], upper[0], options_);
+    } else {
+      MinimizeSeveral(&projection, lower, upper, options_);
+    }
+    for (int i : projection.linear) params[i] = projection.point[i];
+    for (int i : projection.nonlinear) params[i] = projection.point[i];
+    evaluations += projection.evaluations;
+  }
+
+  Fit fit = ScoredFit(problem, Name(), std::move(params));
   FitStage stage;
   stage.method = Name();
   stage.termination = "EXACT";
-  stage.message = "linear least squares per Stribeck speed, " +
-                  std::to_string(options_.scan_points) +
-                  "-point log scan of vs per branch, Brent on each local minimum";
-  for (int offset : {0, 4}) {
-    const double direction = offset == 0 ? 1.0 : -1.0;
-    std::vector<double> speed, torque;
-    for (std::size_t i = 0; i < data.size(); ++i) {
-      if (data.speed[i] * direction > 0.0) {
-        speed.push_back(data.speed[i] * direction);
-        torque.push_back(data.torque[i] * direction);
-      }
-    }
-    if (speed.empty()) continue;
-    Branch branch;
-    branch.speed = Eigen::Map<const Eigen::ArrayXd>(speed.data(), speed.size());
-    branch.torque = Eigen::Map<const Eigen::ArrayXd>(torque.data(), torque.size());
-    branch.minus_speed_squared = -branch.speed.square();
-    branch.rows = static_cast<double>(speed.size());
-    branch.sum_speed = branch.speed.sum();
-    branch.sum_speed_squared = branch.speed.square().sum();
-    branch.sum_torque = branch.torque.sum();
-    branch.sum_speed_torque = (branch.speed * branch.torque).sum();
-    branch.sum_torque_squared = branch.torque.square().sum();
-    branch.lower << bounds.lower[offset], bounds.lower[offset + 1], bounds.lower[offset + 3];
-    branch.upper << bounds.upper[offset], bounds.upper[offset + 1], bounds.upper[offset + 3];
-    const BranchResult result =
-        SolveBranch(branch, bounds.lower[offset + 2], bounds.upper[offset + 2], options_);
-    std::copy(result.params, result.params + 4, fit.params.data() + offset);
-    stage.evaluations += result.evaluations;
-  }
+  stage.message = "bounded linear least squares of the linear parameters inside a global "
+                  "search of the non-linear ones (" +
+                  std::to_string(options_.scan_points) + "-point scan, then Brent or BOBYQA)";
+  stage.evaluations = evaluations;
   stage.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  ScoreFit(data, &fit);
   stage.final_cost = fit.cost;
   RecordStage(stage, &fit);
   return fit;

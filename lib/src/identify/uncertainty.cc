@@ -9,9 +9,9 @@
 #include <Eigen/SVD>
 #include <boost/math/distributions/students_t.hpp>
 
+#include "frictune/identify/identifier.h"
+#include "frictune/identify/model_derivatives.h"
 #include "frictune/identify/objective.h"
-#include "frictune/identify/stribeck_derivatives.h"
-#include "stribeck_residual.h"
 
 namespace frictune {
 namespace {
@@ -30,16 +30,31 @@ std::string Format(const char* format, double value) {
   return text;
 }
 
-std::size_t DistinctSpeeds(const Measurements& data, int offset) {
+std::size_t DistinctSpeeds(const ModelData& data, int branch) {
   std::set<double> speeds;
-  for (double v : data.speed) {
-    if ((offset == 0) == (v > 0.0)) speeds.insert(v);
+  for (const FrictionSample& sample : data.samples) {
+    if ((branch == 0) == (sample.speed > 0.0)) speeds.insert(sample.speed);
   }
   return speeds.size();
 }
 
+// The distinct values of a signal, up to two: enough to say whether it varies.
+std::set<double> TwoValuesOf(const ModelData& data, const std::string& signal) {
+  std::set<double> values;
+  for (const FrictionSample& s : data.samples) {
+    const double value = signal == "temperature"    ? s.temperature
+                         : signal == "load"         ? s.load
+                         : signal == "position"     ? s.position
+                         : signal == "acceleration" ? s.acceleration
+                                                    : s.time;
+    values.insert(value);
+    if (values.size() > 1) break;
+  }
+  return values;
+}
+
 // Why parameter i, on a bound, has no interval; empty when it is inside the box.
-std::string BoundReason(const StribeckParameters& params, const StribeckBounds& bounds, int i) {
+std::string BoundReason(const std::vector<double>& params, const ParameterBounds& bounds, int i) {
   const double tolerance = kOnBoundTolerance * (bounds.upper[i] - bounds.lower[i]);
   const char* side = nullptr;
   double value = 0.0;
@@ -57,23 +72,17 @@ std::string BoundReason(const StribeckParameters& params, const StribeckBounds& 
          "not apply (it is held fixed for the other parameters' covariance)";
 }
 
-// When the free columns of the branch's Jacobian are (numerically) dependent, the reason
-// naming the parameters along the direction the data do not see; empty otherwise.
-// Checked before Ceres' covariance, which would only log and fail.
-std::string RankDeficiency(const Eigen::MatrixXd& jacobian, int offset,
-                           const std::vector<int>& free) {
-  Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
-  for (std::size_t c = 0; c < free.size(); ++c) columns.col(c) = jacobian.col(offset + free[c]);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(columns, Eigen::ComputeThinV);
+// When the free columns of the Jacobian are (numerically) dependent, the reason naming
+// the parameters along the direction the data do not see; empty otherwise.
+std::string RankDeficiency(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
+                           const ParameterLayout& layout, const std::vector<int>& free) {
   const Eigen::VectorXd& sigma = svd.singularValues();
-  const double ratio = sigma[sigma.size() - 1] / sigma[0];
+  const double ratio = sigma[0] > 0.0 ? sigma[sigma.size() - 1] / sigma[0] : 0.0;
   if (sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition) return {};
   const Eigen::VectorXd direction = svd.matrixV().col(sigma.size() - 1);
   std::vector<std::string> names;
   for (std::size_t c = 0; c < free.size(); ++c) {
-    if (std::abs(direction[c]) > kNullDirectionShare) {
-      names.push_back(StribeckParameters::Names()[offset + free[c]]);
-    }
+    if (std::abs(direction[c]) > kNullDirectionShare) names.push_back(layout[free[c]].name);
   }
   std::string what = "the data do not constrain " + names[0];
   if (names.size() > 1) {
@@ -87,29 +96,47 @@ std::string RankDeficiency(const Eigen::MatrixXd& jacobian, int offset,
          Format("%.2g", ratio * ratio) + ", below 1e-14)";
 }
 
+// Parameters that cannot be zero are judged against their value too; an effect's
+// coefficient, which may well be zero, by its interval alone.
+bool CannotBeZero(const ParameterSpec& spec, int i) {
+  return i < StribeckParameters::kSize || spec.minimum >= 0.0;
+}
+
 }  // namespace
 
-FitUncertainty EstimateUncertainty(const Measurements& data, const StribeckParameters& params,
-                                   const StribeckBounds& bounds) {
+FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& data,
+                                   const std::vector<double>& params,
+                                   const ParameterBounds& bounds) {
+  const ParameterLayout layout = model.Layout(DataScale{});
+  const int p = layout.size();
   FitUncertainty result;
-  const StribeckObjective objective(data);
-  const bool has_branch[2] = {objective.HasPositive(), objective.HasNegative()};
+  result.parameters.resize(p);
+  const std::vector<bool> fitted = FittedParameters(layout, data);
 
   // Which parameters are free, and why the others are not.
-  std::vector<int> free_count(2, 0);
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+  for (int i = 0; i < p; ++i) {
     ParameterUncertainty& u = result.parameters[i];
-    if (!has_branch[i / 4]) {
+    const ParameterSpec& spec = layout[i];
+    if (!fitted[i]) {
       u.reason = "no data in its branch, so it is not fitted";
       continue;
     }
+    if (!spec.needs_variation_of.empty() && TwoValuesOf(data, spec.needs_variation_of).size() < 2) {
+      u.reason = "the data hold a single " + spec.needs_variation_of + " (" +
+                 Format("%.6g", *TwoValuesOf(data, spec.needs_variation_of).begin()) +
+                 "), so its effect cannot be told from the base model's parameters";
+      continue;
+    }
     u.reason = BoundReason(params, bounds, i);
-    if (u.reason.empty()) ++free_count[i / 4];
   }
-  const int free_total = free_count[0] + free_count[1];
+  std::vector<int> free;
+  for (int i = 0; i < p; ++i) {
+    if (result.parameters[i].reason.empty()) free.push_back(i);
+  }
+  const int free_total = static_cast<int>(free.size());
   result.degrees_of_freedom = static_cast<int>(data.size()) - free_total;
+  const ModelObjective objective(model, data);
   const double cost = objective.Cost(params.data());
-
   if (result.degrees_of_freedom <= 0) {
     for (auto& u : result.parameters) {
       if (u.reason.empty()) {
@@ -124,77 +151,54 @@ FitUncertainty EstimateUncertainty(const Measurements& data, const StribeckParam
   const boost::math::students_t student(result.degrees_of_freedom);
   result.t_quantile = boost::math::quantile(boost::math::complement(student, 0.025));
 
-  const Eigen::MatrixXd jacobian = StribeckDerivatives(data).ResidualJacobian(params.data());
-  StribeckParameters x = params;
-  ceres::Problem problem(internal::StribeckProblemOptions());
-  internal::AddStribeckResiduals(data, x.data(), nullptr, &problem);
+  // A branch with no more distinct speeds than free parameters fits them exactly.
   for (int branch = 0; branch < 2; ++branch) {
-    if (!has_branch[branch] || free_count[branch] == 0) continue;
-    const int offset = 4 * branch;
-    const char* name = branch == 0 ? "positive" : "negative";
-    double* block = x.data() + offset;
-    const std::size_t speeds = DistinctSpeeds(data, offset);
-    if (speeds <= static_cast<std::size_t>(free_count[branch])) {
-      for (int k = 0; k < 4; ++k) {
-        ParameterUncertainty& u = result.parameters[offset + k];
-        if (u.reason.empty()) {
-          u.reason = "the " + std::string(name) + " branch has only " + std::to_string(speeds) +
-                     " distinct speeds for its " + std::to_string(free_count[branch]) +
-                     " free parameters: they fit those speeds exactly and no sample checks "
-                     "them";
-        }
-      }
-      continue;
+    const ParameterGroup group = branch == 0 ? ParameterGroup::kPositive : ParameterGroup::kNegative;
+    int count = 0;
+    for (int i : free) count += layout[i].group == group;
+    const std::size_t speeds = DistinctSpeeds(data, branch);
+    if (count == 0 || speeds > static_cast<std::size_t>(count)) continue;
+    for (int i : free) {
+      if (layout[i].group != group) continue;
+      result.parameters[i].reason =
+          "the " + std::string(branch == 0 ? "positive" : "negative") + " branch has only " +
+          std::to_string(speeds) + " distinct speeds for its " + std::to_string(count) +
+          " free parameters: they fit those speeds exactly and no sample checks them";
     }
-    // The branches share no parameter, so each one's covariance is computed alone, with
-    // the other branch held fixed and this branch's on-bound parameters held too.
-    double* other = x.data() + (4 - offset);
-    if (problem.HasParameterBlock(other)) problem.SetParameterBlockConstant(other);
-    problem.SetParameterBlockVariable(block);
-    std::vector<int> fixed, free;
-    for (int k = 0; k < 4; ++k) {
-      (result.parameters[offset + k].reason.empty() ? free : fixed).push_back(k);
-    }
-    const std::string deficiency = RankDeficiency(jacobian, offset, free);
-    if (!deficiency.empty()) {
-      for (int k : free) result.parameters[offset + k].reason = deficiency;
-      continue;
-    }
-    if (!fixed.empty()) problem.SetManifold(block, new ceres::SubsetManifold(4, fixed));
+  }
+  free.erase(std::remove_if(free.begin(), free.end(),
+                            [&](int i) { return !result.parameters[i].reason.empty(); }),
+             free.end());
+  if (free.empty()) return result;
 
-    ceres::Covariance::Options options;
-    options.algorithm_type = ceres::DENSE_SVD;
-    options.min_reciprocal_condition_number = kMinReciprocalCondition;
-    options.num_threads = 1;
-    ceres::Covariance covariance(options);
-    // In the tangent space: the free parameters only, in their order.
-    double matrix[16];
-    const std::vector<std::pair<const double*, const double*>> wanted = {{block, block}};
-    const bool computed = covariance.Compute(wanted, &problem) &&
-                          covariance.GetCovarianceBlockInTangentSpace(block, block, matrix);
-    for (int k = 0; k < 4; ++k) {
-      ParameterUncertainty& u = result.parameters[offset + k];
-      if (!u.reason.empty()) continue;
-      if (!computed) {
-        u.reason = "Ceres could not compute the covariance of the " + std::string(name) +
-                   " branch";
-        continue;
-      }
-      const int i = offset + k;
-      const int f = static_cast<int>(std::find(free.begin(), free.end(), k) - free.begin());
-      const int n = static_cast<int>(free.size());
-      u.standard_error = std::sqrt(result.residual_variance * matrix[f * n + f]);
-      const double half_width = result.t_quantile * u.standard_error;
-      if (!std::isfinite(half_width) || 2.0 * half_width > std::abs(params[i])) {
-        u.reason = "its 95 % interval (+-" + Format("%.3g", half_width) +
-                   ") is wider than the value " + Format("%.6g", params[i]) +
-                   " itself: the data barely constrain it";
-        continue;
-      }
-      u.well_identified = true;
-      u.lower = params[i] - half_width;
-      u.upper = params[i] + half_width;
+  const Eigen::MatrixXd jacobian = ModelDerivatives(model, data).ResidualJacobian(params.data());
+  Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
+  for (std::size_t c = 0; c < free.size(); ++c) columns.col(c) = jacobian.col(free[c]);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(columns, Eigen::ComputeThinV);
+  const std::string deficiency = RankDeficiency(svd, layout, free);
+  if (!deficiency.empty()) {
+    for (int i : free) result.parameters[i].reason = deficiency;
+    return result;
+  }
+  // (J^T J)^-1 = V S^-2 V^T over the free parameters.
+  const Eigen::MatrixXd& V = svd.matrixV();
+  const Eigen::VectorXd inverse_squares = svd.singularValues().array().square().inverse();
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    const int i = free[c];
+    ParameterUncertainty& u = result.parameters[i];
+    const double variance = (V.row(c).array().square() * inverse_squares.transpose().array()).sum();
+    u.standard_error = std::sqrt(result.residual_variance * variance);
+    const double half_width = result.t_quantile * u.standard_error;
+    if (!std::isfinite(half_width) ||
+        (CannotBeZero(layout[i], i) && 2.0 * half_width > std::abs(params[i]))) {
+      u.reason = "its 95 % interval (+-" + Format("%.3g", half_width) +
+                 ") is wider than the value " + Format("%.6g", params[i]) +
+                 " itself: the data barely constrain it";
+      continue;
     }
+    u.well_identified = true;
+    u.lower = params[i] - half_width;
+    u.upper = params[i] + half_width;
   }
   return result;
 }

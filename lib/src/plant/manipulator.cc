@@ -23,7 +23,8 @@ const Drive& Validated(const Drive& drive) {
   return drive;
 }
 
-const JointFriction& Validated(const JointFriction& friction) {
+JointFriction Validated(JointFriction friction, double payload) {
+  friction.load = payload;
   friction.Validate();
   return friction;
 }
@@ -36,10 +37,10 @@ Manipulator::Manipulator(const ManipulatorParameters& parameters, const Drive& d
     : parameters_(Validated(parameters)),
       drive_(Validated(drive)),
       equilibrator_(equilibrator),
-      friction_(Validated(friction)) {
+      friction_(Validated(friction, parameters.payload)) {
   const auto& p = parameters_;
   inertia_ = drive_.gear_ratio * drive_.gear_ratio * p.rotor_inertia + p.arm_inertia +
-             p.payload * p.arm_length * p.arm_length;
+             p.payload * p.arm_length * p.arm_length + friction_.Inertia();
   RequireAbove("plant inertia J (rotor, arm and payload together)", inertia_, 0.0);
   gravity_moment_ = p.gravity * (p.arm_mass * p.arm_center_of_mass + p.payload * p.arm_length);
 }
@@ -48,13 +49,15 @@ double Manipulator::GravityTorque(double angle) const {
   return gravity_moment_ * std::cos(angle);
 }
 
-double Manipulator::PassiveTorque(double angle, double speed) const {
-  return GravityTorque(angle) - EquilibratorTorque(angle) - FrictionTorque(speed);
+double Manipulator::PassiveTorque(double angle, double speed,
+                                  const FrictionState<double>* state) const {
+  return GravityTorque(angle) - EquilibratorTorque(angle) - FrictionTorque(angle, speed, state);
 }
 
-double Manipulator::Acceleration(double angle, double speed, double current,
-                                 double disturbance) const {
-  return (TorquePerAmpere() * current + PassiveTorque(angle, speed) + disturbance) / inertia_;
+double Manipulator::Acceleration(double angle, double speed, double current, double disturbance,
+                                 const FrictionState<double>* state) const {
+  return (TorquePerAmpere() * current + PassiveTorque(angle, speed, state) + disturbance) /
+         inertia_;
 }
 
 double Manipulator::CurrentFor(double angle, double speed, double acceleration) const {

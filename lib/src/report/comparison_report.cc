@@ -41,13 +41,14 @@ std::string FormatComparisonTable(const MethodComparison& comparison) {
   }
   std::ostringstream out;
   Row(out, "", header, widths);
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+  // Every method fitted the same model, so the first fit's layout names every row.
+  const ParameterLayout& layout = fits.front().layout;
+  for (int i = 0; i < layout.size(); ++i) {
     std::vector<std::string> cells;
     for (const auto& fit : fits) {
       cells.push_back(fit.identified[i] ? Cell("%.6g", fit.params[i]) : "(no data)");
     }
-    Row(out, StribeckParameters::Names()[i] + " [" + StribeckParameters::Units()[i] + "]", cells,
-        widths);
+    Row(out, layout[i].name + " [" + layout[i].unit + "]", cells, widths);
   }
   std::vector<std::string> cost, rms, evaluations, seconds, excess;
   for (std::size_t c = 0; c < fits.size(); ++c) {

@@ -31,7 +31,8 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   std::ostringstream out;
   char line[200];
   const bool uncertain = fit.uncertainty.has_value();
-  std::snprintf(line, sizeof line, "%-10s %14s  %-10s %12s %12s", "parameter", "value", "unit",
+  out << "model: " << fit.model.Description() << "\n\n";
+  std::snprintf(line, sizeof line, "%-13s %14s  %-16s %12s %12s", "parameter", "value", "unit",
                 "lower", "upper");
   out << line;
   if (uncertain) {
@@ -40,15 +41,15 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
   }
   out << '\n';
   std::vector<std::string> poorly_identified;
-  for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    const char* name = StribeckParameters::Names()[i].c_str();
-    const char* unit = StribeckParameters::Units()[i].c_str();
+  for (int i = 0; i < fit.layout.size(); ++i) {
+    const char* name = fit.layout[i].name.c_str();
+    const char* unit = fit.layout[i].unit.c_str();
     if (!fit.identified[i]) {
-      std::snprintf(line, sizeof line, "%-10s %14s  %-10s\n", name, "(no data)", unit);
+      std::snprintf(line, sizeof line, "%-13s %14s  %-16s\n", name, "(no data)", unit);
       out << line;
       continue;
     }
-    std::snprintf(line, sizeof line, "%-10s %14.6g  %-10s %12.4g %12.4g", name, fit.params[i],
+    std::snprintf(line, sizeof line, "%-13s %14.6g  %-16s %12.4g %12.4g", name, fit.params[i],
                   unit, fit.bounds.lower[i], fit.bounds.upper[i]);
     out << line;
     if (uncertain) {

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "frictune/friction/model_json.h"
+
 namespace frictune {
 namespace {
 
@@ -92,6 +94,7 @@ std::vector<ConfigField> ConfigFields(SimulationConfig& c) {
       {"friction.model", &c.friction_model},
       {"friction.compensation", &c.friction_compensation},
       {"friction.zero_speed_band", &c.zero_speed_band},
+      {"friction.temperature", &c.friction_temperature},
       {"control.sample_time", &c.control.sample_time},
       {"control.substeps", &c.control.substeps},
       {"sensor.kind", &c.sensor.kind},
@@ -173,6 +176,7 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
       if (documented && !entry.contains("value")) {
         throw std::invalid_argument(source + ": " + key + " has no \"value\"");
       }
+      if (section == "friction") config->friction_resolved = false;
       try {
         Assign(*field, documented ? entry.at("value") : entry);
       } catch (const std::invalid_argument& error) {
@@ -192,6 +196,34 @@ void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config
   const ConfigField* field = FindField(fields, key);
   if (!field) RejectUnknown("--set", key);
   Assign(*field, ParseOverrideValue(*field, assignment.substr(equals + 1)));
+  if (key.rfind("friction.", 0) == 0) config->friction_resolved = false;
+}
+
+namespace {
+
+JointFriction FrictionFrom(const std::string& source, const SimulationConfig& config) {
+  JointFriction friction;
+  friction.zero_speed_band = config.zero_speed_band;
+  friction.temperature = config.friction_temperature;
+  if (source == "none" || source == "off") {
+    friction.enabled = false;
+  } else if (source == "paper-table2") {
+    friction.model = PaperTable2Model();
+  } else {
+    friction.model = ParameterizedModelFromJson(ReadJsonFile(source), source);
+  }
+  return friction;
+}
+
+}  // namespace
+
+void ResolveFriction(SimulationConfig* config) {
+  config->plant_friction = FrictionFrom(config->friction_model, *config);
+  const std::string& compensation = config->friction_compensation;
+  config->compensation_friction = compensation == "model" || compensation == "on"
+                                      ? config->plant_friction
+                                      : FrictionFrom(compensation, *config);
+  config->friction_resolved = true;
 }
 
 nlohmann::json ConfigToJson(const SimulationConfig& config) {

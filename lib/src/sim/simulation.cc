@@ -7,7 +7,6 @@
 #include "frictune/control/pid.h"
 #include "frictune/control/sliding_mode.h"
 #include "frictune/control/terminal_sliding_mode.h"
-#include "frictune/report/fit_json.h"
 #include "frictune/sim/encoder.h"
 #include "frictune/sim/simulator.h"
 #include "frictune/validation.h"
@@ -19,35 +18,32 @@ const std::vector<std::string>& ControllerKinds() {
   return kinds;
 }
 
-JointFriction FrictionFromModel(const std::string& model, double zero_speed_band) {
-  JointFriction friction;
-  friction.zero_speed_band = zero_speed_band;
-  if (model == "none") {
-    friction.enabled = false;
-  } else if (model == "paper-table2") {
-    friction.parameters = StribeckParameters::PaperTable2();
-  } else {
-    friction.parameters = StribeckParametersFromJson(ReadJsonFile(model), model);
-  }
-  return friction;
+namespace {
+
+// The configuration with its friction resolved: as kept, or resolved now.
+const SimulationConfig& Resolved(const SimulationConfig& config, SimulationConfig* copy) {
+  if (config.friction_resolved) return config;
+  *copy = config;
+  ResolveFriction(copy);
+  return *copy;
 }
 
+}  // namespace
+
 Manipulator MakePlant(const SimulationConfig& config) {
-  return Manipulator(config.plant, config.drive, config.equilibrator,
-                     FrictionFromModel(config.friction_model, config.zero_speed_band));
+  SimulationConfig copy;
+  const SimulationConfig& c = Resolved(config, &copy);
+  return Manipulator(c.plant, c.drive, c.equilibrator, c.plant_friction);
 }
 
 NominalModel MakeNominalModel(const SimulationConfig& config) {
-  ManipulatorParameters nominal = config.plant;
-  RequireAtLeast("controller.nominal_payload", config.nominal_payload, 0.0);
-  nominal.payload = config.nominal_payload;
-  const std::string& compensation = config.friction_compensation;
-  const std::string model = compensation == "model" ? config.friction_model
-                            : compensation == "off" ? "none"
-                                                    : compensation;
-  return NominalModel(Manipulator(nominal, config.drive, config.equilibrator,
-                                  FrictionFromModel(model, config.zero_speed_band)),
-                      config.control.current_limit);
+  SimulationConfig copy;
+  const SimulationConfig& c = Resolved(config, &copy);
+  ManipulatorParameters nominal = c.plant;
+  RequireAtLeast("controller.nominal_payload", c.nominal_payload, 0.0);
+  nominal.payload = c.nominal_payload;
+  return NominalModel(Manipulator(nominal, c.drive, c.equilibrator, c.compensation_friction),
+                      c.control.current_limit);
 }
 
 std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
@@ -65,7 +61,9 @@ std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
                               "while '" + kind + "' was given");
 }
 
-SimulationResult Simulate(const SimulationConfig& config) {
+SimulationResult Simulate(const SimulationConfig& given) {
+  SimulationConfig copy;
+  const SimulationConfig& config = Resolved(given, &copy);
   const Manipulator plant = MakePlant(config);
   const NominalModel nominal = MakeNominalModel(config);
   const std::unique_ptr<Controller> controller = MakeController(config, nominal);

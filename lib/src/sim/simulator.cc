@@ -39,9 +39,10 @@ Simulator::Simulator(const Manipulator& plant, const Disturbance& disturbance,
   }
 }
 
-Simulator::State Simulator::Derivative(double time, const State& state, double current) const {
+Simulator::State Simulator::Derivative(double time, const State& state, double current,
+                                       const FrictionState<double>* friction) const {
   return {state[1],
-          plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time))};
+          plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time), friction)};
 }
 
 Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
@@ -50,8 +51,13 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
   const double ts = settings_.sample_time;
   const long periods = std::max(1L, std::lround(duration / ts));
   const double h = ts / settings_.substeps;
-  auto derivative = [this](double current) {
-    return [this, current](double t, const State& x) { return Derivative(t, x, current); };
+  // LuGre's bristle state, held within each RK4 step and advanced after it.
+  FrictionState<double> friction;
+  plant_.friction().Advance(0.0, initial[0], initial[1], &friction);
+  auto derivative = [this, &friction](double current) {
+    return [this, current, &friction](double t, const State& x) {
+      return Derivative(t, x, current, &friction);
+    };
   };
 
   Trajectory trajectory;
@@ -82,13 +88,16 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
     sample.motor_torque = plant_.TorquePerAmpere() * current;
     sample.equilibrator_torque = plant_.EquilibratorTorque(state[0]);
     sample.gravity_torque = plant_.GravityTorque(state[0]);
-    sample.friction_torque = plant_.FrictionTorque(state[1]);
+    sample.friction_torque = plant_.FrictionTorque(state[0], state[1], &friction);
     sample.disturbance_torque = disturbance_.Torque(t);
     trajectory.push_back(sample);
     if (k == periods) break;
 
     const auto f = derivative(current);
-    for (int i = 0; i < settings_.substeps; ++i) state = Rk4Step<2>(f, t + i * h, state, h);
+    for (int i = 0; i < settings_.substeps; ++i) {
+      state = Rk4Step<2>(f, t + i * h, state, h);
+      plant_.friction().Advance(t + (i + 1) * h, state[0], state[1], &friction);
+    }
   }
   return trajectory;
 }

@@ -3,21 +3,29 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include "frictune/friction/data_scale.h"
+#include "frictune/friction/parameter_layout.h"
 
 namespace frictune {
 
-// The asymmetric Stribeck friction model, paper eq. (25), with its parameter vector in
-// the order of eq. (27):
+// The base model of every friction model: the asymmetric Stribeck model, paper eq. (25),
+// with its parameter vector in the order of eq. (27):
 //   x = [Fc_pos, Fs_pos, vs_pos, sigma_pos, Fc_neg, Fs_neg, vs_neg, sigma_neg].
 //
 // Sign convention (docs/method.md): each branch is
-//   T_f(v) = sgn(v) [Fc + (Fs - Fc) exp(-(v / vs)^2)] + sigma v,
+//   T_f(v) = sgn(v) [Fc + (Fs - Fc) exp(-(|v| / vs)^2)] + sigma v,
 // with Fc and Fs magnitudes (>= 0) and the branch chosen by the sign of v. Eq. (25) as
 // typeset puts sgn on the Stribeck term only, which leaves the negative branch's Coulomb
 // term positive: friction would then push a joint moving backwards. The form above keeps
 // friction opposing motion on both branches and reproduces the paper's Table 2 curve.
+//
+// StribeckParameters is the typed view of these eight; a FrictionModel (friction_model.h)
+// holds them first in its parameter vector, followed by its effects' parameters.
 struct StribeckParameters {
   static constexpr int kSize = 8;
+  static constexpr int kPerBranch = 4;
   enum Index {
     kFcPos = 0,  // Coulomb torque, positive branch [N*m], >= 0
     kFsPos,      // static (breakaway) torque, positive branch [N*m], >= 0
@@ -38,28 +46,53 @@ struct StribeckParameters {
 
   // The paper's identification result, Table 2.
   static StribeckParameters PaperTable2();
-
-  // Parameter names as in the JSON and CSV contracts, and their SI units.
-  static const std::array<std::string, kSize>& Names();
-  static const std::array<std::string, kSize>& Units();
-  // Index of a parameter by name; throws std::invalid_argument for an unknown name.
-  static int IndexOf(const std::string& name);
-  // True for vs_pos and vs_neg, the Stribeck speeds: > 0, and spanning decades.
-  static constexpr bool IsStribeckSpeed(int i) { return i == kVsPos || i == kVsNeg; }
 };
 
-// Friction torque [N*m] at joint speed `speed` [rad/s], eq. (25) in the sign convention
-// above. `x` holds the eight parameters of eq. (27). T may be double or a Ceres Jet; the
-// speed is data. At exactly zero speed the model returns 0 (no steady speed, no steady
-// friction; the simulator handles sticking itself).
+// The eight base parameters with bounds scaled to the data. With tau = max |torque|,
+// v_max = max |speed| and v_min = min |speed|:
+//   Fc, Fs in [0, 2 tau]     vs in [v_min / 10, 2 v_max] (log scale)     sigma in [0, 2 tau / v_max]
+std::vector<ParameterSpec> StribeckParameterSpecs(const DataScale& scale);
+
+// One branch's Stribeck coefficients at one sample, as the base parameters give them and
+// as effects change them (temperature, load, exponent) before the torque is formed.
 template <typename T>
-T StribeckTorque(const T* x, double speed) {
+struct StribeckTerms {
+  int branch = 0;          // 0 positive speed, 1 negative
+  double direction = 1.0;  // sgn(v)
+  T coulomb, breakaway, stribeck_speed, viscous;  // Fc, Fs, vs, sigma of the branch
+  bool shaped = false;     // true once an exponent replaces the paper's 2
+  T exponent;              // delta of exp(-(|v|/vs)^delta), read when shaped
+};
+
+// The branch of speed v (> 0: positive) with its four parameters from x (eq. (27) order).
+template <typename T>
+StribeckTerms<T> StribeckBranch(const T* x, double speed) {
+  StribeckTerms<T> terms;
+  terms.branch = speed > 0.0 ? 0 : 1;
+  terms.direction = speed > 0.0 ? 1.0 : -1.0;
+  const T* p = x + StribeckParameters::kPerBranch * terms.branch;
+  terms.coulomb = p[0];
+  terms.breakaway = p[1];
+  terms.stribeck_speed = p[2];
+  terms.viscous = p[3];
+  return terms;
+}
+
+// The Stribeck curve's magnitude g(v) = Fc + (Fs - Fc) exp(-(|v|/vs)^delta) [N*m]: the
+// steady sliding friction without the viscous term, eq. (25).
+template <typename T>
+T StribeckMagnitude(const StribeckTerms<T>& terms, double speed) {
   using std::exp;
-  if (speed == 0.0) return T(0.0);
-  const int b = speed > 0.0 ? 0 : 4;
-  const double direction = speed > 0.0 ? 1.0 : -1.0;
-  const T ratio = T(speed) / x[b + 2];
-  return direction * (x[b] + (x[b + 1] - x[b]) * exp(-(ratio * ratio))) + x[b + 3] * speed;
+  using std::pow;
+  const T ratio = T(std::abs(speed)) / terms.stribeck_speed;
+  const T shape = terms.shaped ? pow(ratio, terms.exponent) : ratio * ratio;
+  return terms.coulomb + (terms.breakaway - terms.coulomb) * exp(-shape);
+}
+
+// Steady-state friction torque [N*m] of eq. (25): sgn(v) g(v) + sigma v.
+template <typename T>
+T SteadyStribeckTorque(const StribeckTerms<T>& terms, double speed) {
+  return terms.direction * StribeckMagnitude(terms, speed) + terms.viscous * speed;
 }
 
 }  // namespace frictune

@@ -24,7 +24,8 @@ std::vector<std::string> DefaultComparisonMethods();
 std::vector<std::string> ParseMethodList(const std::string& list);
 
 // Builds every pipeline first (so a bad name fails before any run), then runs each.
-MethodComparison CompareMethods(const Measurements& data, const StribeckBounds& bounds,
+MethodComparison CompareMethods(const Measurements& data, const FrictionModel& model,
+                                const DataScale& scale, const ParameterBounds& bounds,
                                 const std::vector<std::string>& methods,
                                 const PipelineOptions& options);
 

@@ -1,14 +1,13 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "frictune/friction/stribeck.h"
-#include "frictune/identify/bounds.h"
+#include "frictune/friction/friction_model.h"
+#include "frictune/friction/parameter_layout.h"
 #include "frictune/identify/uncertainty.h"
 
 namespace frictune {
@@ -29,14 +28,16 @@ struct FitStage {
   double final_cost = std::numeric_limits<double>::quiet_NaN();
 };
 
-// The outcome of one identification: the parameters, how well they fit, and what the
-// method did to get them.
+// The outcome of one identification: the model, its parameters, how well they fit, and
+// what the method did to get them.
 struct Fit {
   std::string method;               // e.g. "ga", "ga+ceres"
-  StribeckParameters params;        // eq. (27) order
+  FrictionModel model;              // the base model and its effects
+  ParameterLayout layout;           // names, units, groups of `params`
+  std::vector<double> params;       // in the layout's order
   // False for the parameters of a branch without data: their values mean nothing.
-  std::array<bool, StribeckParameters::kSize> identified{};
-  StribeckBounds bounds;            // the box the method searched
+  std::vector<bool> identified;
+  ParameterBounds bounds;           // the box the method searched
   double cost = 0.0;                // J_e, eq. (29) [N^2*m^2]
   double rms = 0.0;                 // RMS residual [N*m]
   std::size_t samples = 0;          // rows fitted
@@ -48,6 +49,9 @@ struct Fit {
   std::vector<std::string> notes;   // warnings about the fit, one sentence each
   std::vector<FitStage> stages;     // one per method of the pipeline, in order
   std::optional<FitUncertainty> uncertainty;  // where the method estimated it
+
+  // A parameter's value by name; throws std::invalid_argument for an unknown name.
+  double Param(const std::string& name) const;
 };
 
 }  // namespace frictune

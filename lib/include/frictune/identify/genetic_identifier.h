@@ -6,7 +6,8 @@
 namespace frictune {
 
 // The paper's identifier (section 3.3): the genetic algorithm minimising J_e of
-// eq. (29) over the search box. It is a global method: a start point is not used.
+// eq. (29) of any friction model over the search box, on the layout's search scales. It is
+// a global method: a start point is not used.
 class GeneticIdentifier : public Identifier {
  public:
   explicit GeneticIdentifier(GeneticAlgorithm::Options options) : algorithm_(std::move(options)) {}

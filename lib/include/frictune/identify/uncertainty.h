@@ -1,12 +1,12 @@
 #pragma once
 
-#include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
-#include "frictune/data/measurements.h"
-#include "frictune/friction/stribeck.h"
-#include "frictune/identify/bounds.h"
+#include "frictune/friction/friction_model.h"
+#include "frictune/friction/parameter_layout.h"
+#include "frictune/identify/model_data.h"
 
 namespace frictune {
 
@@ -26,25 +26,29 @@ struct FitUncertainty {
   double residual_variance = 0.0;
   int degrees_of_freedom = 0;  // N - p
   double t_quantile = 0.0;     // Student t, 97.5 % quantile at N - p degrees of freedom
-  std::array<ParameterUncertainty, StribeckParameters::kSize> parameters;
+  std::vector<ParameterUncertainty> parameters;  // in the model's layout order
 };
 
-// Uncertainty of `params`, a least-squares optimum of J_e (eq. 29) on `data` inside
-// `bounds`. The covariance is s^2 (J^T J)^-1, J the Jacobian of e_I (eq. 28) by automatic
-// differentiation, computed per branch with Ceres (the branches share no parameter, so
-// J^T J is block diagonal). A parameter is flagged poorly identified, with the reason, when
+// Uncertainty of `params`, a least-squares optimum of J_e (eq. 29) of `model` on `data`
+// inside `bounds`. The covariance is s^2 (J^T J)^-1 over the free parameters, J the
+// Jacobian of e_I (eq. 28) by automatic differentiation of FrictionModel::Torque. A
+// parameter is flagged poorly identified, with the reason, when
 //   - its branch has no data (it is not fitted at all);
+//   - the signal it needs does not vary in the data (a temperature coefficient on data
+//     at one temperature, a load coefficient at one payload);
 //   - it sits on a bound of the box (the optimum is constrained there; it is then held
 //     fixed and the others' covariance is conditional on it);
 //   - its branch has no more distinct speeds than free parameters (an exact fit that no
 //     sample checks);
-//   - J^T J of its branch is rank deficient (reciprocal condition number below 1e-14),
-//     naming the parameters that trade off along the direction the data do not see;
-//   - its 95 % interval is wider than the value itself.
+//   - J^T J is rank deficient (reciprocal condition number below 1e-14), naming the
+//     parameters that trade off along the direction the data do not see;
+//   - its 95 % interval is wider than the value itself, for a parameter whose true size
+//     cannot be zero (an effect's coefficient may well be zero: it is judged by its
+//     interval alone).
 // The interval is value +- t * standard error. The linearisation assumes Gaussian noise
-// of equal variance on every row and a model that fits: with gross outliers, s^2 and the
-// intervals grow.
-FitUncertainty EstimateUncertainty(const Measurements& data, const StribeckParameters& params,
-                                   const StribeckBounds& bounds);
+// of equal variance on every row and a model that fits.
+FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& data,
+                                   const std::vector<double>& params,
+                                   const ParameterBounds& bounds);
 
 }  // namespace frictune

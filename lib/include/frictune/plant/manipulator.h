@@ -20,8 +20,9 @@ struct ManipulatorParameters {
 
 // The plant of eqs. (1)-(2):
 //   J theta'' = i1 eta1 kT I - T_R(theta) + T_G(theta) - T_f(theta') + D(t),
-// with J = i1^2 J_rotor + J_arm + m_payload L^2 and T_G = g (m_arm l_c + m_payload L)
-// cos(theta).
+// with J = i1^2 J_rotor + J_arm + m_payload L^2 (+ the friction model's inertia effect)
+// and T_G = g (m_arm l_c + m_payload L) cos(theta). The friction reads the payload as its
+// load.
 //
 // Inputs: motor current I [A], disturbance D [N*m]. State: theta [rad], theta' [rad/s].
 // Output: theta'' [rad/s^2].
@@ -37,12 +38,18 @@ class Manipulator {
   double TorquePerAmpere() const { return drive_.TorquePerAmpere(); }
   double GravityTorque(double angle) const;                                   // T_G [N*m]
   double EquilibratorTorque(double angle) const { return equilibrator_.Torque(angle); }  // T_R
-  double FrictionTorque(double speed) const { return friction_.Torque(speed); }          // T_f
+  // T_f [N*m], with LuGre's state where the model has one (null: its steady state).
+  double FrictionTorque(double angle, double speed,
+                        const FrictionState<double>* state = nullptr) const {
+    return friction_.Torque(angle, speed, state);
+  }
   // T_G - T_R - T_f: the torque on the joint other than the motor's and D [N*m].
-  double PassiveTorque(double angle, double speed) const;
+  double PassiveTorque(double angle, double speed,
+                       const FrictionState<double>* state = nullptr) const;
 
   // theta'' [rad/s^2] from eq. (1)-(2).
-  double Acceleration(double angle, double speed, double current, double disturbance) const;
+  double Acceleration(double angle, double speed, double current, double disturbance,
+                      const FrictionState<double>* state = nullptr) const;
   // The current that gives `acceleration` with D = 0: eq. (2) solved for I [A].
   double CurrentFor(double angle, double speed, double acceleration) const;
 

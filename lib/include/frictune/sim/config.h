@@ -39,11 +39,20 @@ struct SimulationConfig {
   EquilibratorParameters equilibrator;   // equilibrator.*
   DigitalControlSettings control;        // control.sample_time, control.substeps,
                                          // drive.current_limit
-  // friction.model: "paper-table2", "none" or an identify JSON (its params); the plant's.
+  // friction.model: "paper-table2", "none" or an identify JSON (its model and params,
+  // effects included); the plant's.
   std::string friction_model = "paper-table2";
-  // friction.compensation: "model" (the plant's model), "off", or an identify JSON.
+  // friction.compensation: "model" (the plant's model), "off" (or "on" for "model"), or
+  // an identify JSON: the controller may compensate with another model than the plant's.
   std::string friction_compensation = "model";
   double zero_speed_band = 0.005;        // friction.zero_speed_band [rad/s], > 0
+  double friction_temperature = 25.0;    // friction.temperature: the gearbox's [degC]
+  // The two frictions resolved from the settings above (ResolveFriction), so that a run
+  // reads no file; `friction_resolved` is false until then and after any friction.* key
+  // changes.
+  JointFriction plant_friction;
+  JointFriction compensation_friction;
+  bool friction_resolved = false;
   std::string controller = "anftsm";     // controller.kind: anftsm | smc | tsm | ntsm | pid
   double nominal_payload = 0.0;          // controller.nominal_payload: what it assumes [kg]
   AnftsmSettings anftsm;
@@ -73,6 +82,11 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
 // Applies "key=value", e.g. "plant.payload=1.5". Throws std::invalid_argument naming the
 // key for an unknown key or a value of the wrong type.
 void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config);
+// Resolves friction.model and friction.compensation into the plant's and the
+// controller's friction models (reading a fit file once), and marks them resolved.
+// Throws std::invalid_argument naming the file or the bad value.
+void ResolveFriction(SimulationConfig* config);
+
 // The settings as {section: {key: value}}.
 nlohmann::json ConfigToJson(const SimulationConfig& config);
 

@@ -17,11 +17,9 @@ namespace frictune {
 // The controllers a configuration can name, in the order of the command's help.
 const std::vector<std::string>& ControllerKinds();
 
-// The friction of a joint from a model name: "paper-table2" (Table 2), "none", or the
-// path of an identify JSON (its params). Throws std::invalid_argument naming the file.
-JointFriction FrictionFromModel(const std::string& model, double zero_speed_band);
-
-// The true plant of a configuration (its payload, its friction model).
+// The true plant of a configuration (its payload, its friction model). These and
+// Simulate use the configuration's resolved friction (ResolveFriction), or resolve it
+// for the call when it is not.
 Manipulator MakePlant(const SimulationConfig& config);
 // What the controller knows: the nominal payload, and the compensation friction.
 NominalModel MakeNominalModel(const SimulationConfig& config);

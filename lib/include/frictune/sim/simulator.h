@@ -36,8 +36,10 @@ class Simulator {
   Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
                  double duration) const;
 
-  // Plant derivative with the current held: (theta', theta'').
-  State Derivative(double time, const State& state, double current) const;
+  // Plant derivative with the current held: (theta', theta''), with LuGre's state where
+  // the friction has one.
+  State Derivative(double time, const State& state, double current,
+                   const FrictionState<double>* friction = nullptr) const;
 
  private:
   Manipulator plant_;

@@ -1,4 +1,4 @@
-#include "frictune/data/synthetic.h"
+#include "frictune/data/speed_sweep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,27 +69,6 @@ std::vector<double> ParseSpeedSweep(const std::string& specification) {
   }
   std::sort(speeds.begin(), speeds.end());
   return speeds;
-}
-
-Measurements GenerateStribeckSweep(const StribeckParameters& params,
-                                   const std::vector<double>& speeds, double noise_sd,
-                                   std::uint64_t seed) {
-  if (!(noise_sd >= 0.0 && std::isfinite(noise_sd))) {
-    std::ostringstream message;
-    message << "noise standard deviation must be finite and >= 0, while " << noise_sd
-            << " was given";
-    throw std::invalid_argument(message.str());
-  }
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  Measurements data;
-  data.source = "synthetic";
-  for (double speed : speeds) {
-    data.speed.push_back(speed);
-    data.torque.push_back(StribeckTorque(params.data(), speed) + noise_sd * noise(rng));
-    data.line.push_back(0);
-  }
-  return data;
 }
 
 }  // namespace frictune

@@ -1,11 +1,7 @@
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
-
-#include "frictune/data/measurements.h"
-#include "frictune/friction/stribeck.h"
 
 namespace frictune {
 
@@ -15,11 +11,5 @@ namespace frictune {
 //   "v1,v2,..."      the listed speeds [rad/s], none zero
 // Returned in increasing order. Throws std::invalid_argument for a bad specification.
 std::vector<double> ParseSpeedSweep(const std::string& specification);
-
-// Synthetic constant-speed measurements: torque = T_f(params, speed) + N(0, noise_sd^2),
-// eq. (25), with a seeded Gaussian noise. noise_sd [N*m] >= 0.
-Measurements GenerateStribeckSweep(const StribeckParameters& params,
-                                   const std::vector<double>& speeds, double noise_sd,
-                                   std::uint64_t seed);
 
 }  // namespace frictune

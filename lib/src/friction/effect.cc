@@ -1,0 +1,136 @@
+#include "frictune/friction/effect.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "frictune/data/parse_number.h"
+#include "frictune/friction/effects/inertia.h"
+#include "frictune/friction/effects/load_dependent.h"
+#include "frictune/friction/effects/lugre.h"
+#include "frictune/friction/effects/position_ripple.h"
+#include "frictune/friction/effects/quadratic_viscous.h"
+#include "frictune/friction/effects/stribeck_exponent.h"
+#include "frictune/friction/effects/temperature.h"
+
+namespace frictune {
+namespace {
+
+std::string LibraryNames() {
+  std::string names;
+  for (const auto& info : EffectLibrary()) names += (names.empty() ? "" : ", ") + info.name;
+  return names;
+}
+
+void ApplyOption(const std::string& specification, const std::string& option, Effect* effect) {
+  const auto equals = option.find('=');
+  const std::string key = option.substr(0, equals);
+  double value = 0.0;
+  if (equals == std::string::npos ||
+      ParseNumber(option.substr(equals + 1), &value) != NumberParse::kOk) {
+    throw std::invalid_argument("effect '" + specification + "': option '" + option +
+                                "' is not of the form NAME=NUMBER");
+  }
+  if (effect->kind == EffectKind::kPositionRipple && key == "harmonics") {
+    if (value != std::floor(value) || value < 1 || value > 8) {
+      throw std::invalid_argument("effect '" + specification +
+                                  "': harmonics must be a whole number from 1 to 8, while " +
+                                  option.substr(equals + 1) + " was given");
+    }
+    effect->harmonics = static_cast<int>(value);
+    return;
+  }
+  if (effect->kind == EffectKind::kTemperature && key == "reference") {
+    effect->reference_temperature = value;
+    return;
+  }
+  const std::string& options = InfoOf(effect->kind).options;
+  throw std::invalid_argument("effect '" + specification + "': unknown option '" + key + "' (" +
+                              (options.empty() ? InfoOf(effect->kind).name + " takes no options"
+                                               : "its options: " + options) +
+                              ")");
+}
+
+}  // namespace
+
+const std::vector<EffectInfo>& EffectLibrary() {
+  static const std::vector<EffectInfo> library = {
+      effects::StribeckExponent::Info(), effects::Temperature::Info(),
+      effects::LoadDependent::Info(),    effects::Lugre::Info(),
+      effects::QuadraticViscous::Info(), effects::PositionRipple::Info(),
+      effects::Inertia::Info(),
+  };
+  return library;
+}
+
+const EffectInfo& InfoOf(EffectKind kind) { return EffectLibrary()[static_cast<int>(kind)]; }
+
+Effect ParseEffect(const std::string& specification) {
+  const auto colon = specification.find(':');
+  const std::string name = specification.substr(0, colon);
+  Effect effect;
+  bool found = false;
+  for (const auto& info : EffectLibrary()) {
+    if (info.name == name) {
+      effect.kind = info.kind;
+      found = true;
+    }
+  }
+  if (!found) {
+    throw std::invalid_argument("unknown effect '" + name + "' (the effects: " + LibraryNames() +
+                                "; `frictune effects` describes them)");
+  }
+  if (colon == std::string::npos) return effect;
+  std::size_t begin = colon + 1;
+  while (true) {
+    const std::size_t end = specification.find(',', begin);
+    ApplyOption(specification, specification.substr(begin, end - begin), &effect);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return effect;
+}
+
+std::vector<Effect> ParseEffectList(const std::string& list) {
+  std::vector<Effect> effects;
+  std::size_t begin = 0;
+  while (true) {
+    std::size_t end = list.find(',', begin);
+    // An option list "name:a=1,b=2" continues after a comma that is followed by "key=".
+    while (end != std::string::npos) {
+      const std::size_t next = list.find_first_of(",=:", end + 1);
+      if (next == std::string::npos || list[next] != '=') break;
+      end = list.find(',', end + 1);
+    }
+    const std::string item = list.substr(begin, end == std::string::npos ? end : end - begin);
+    if (item.empty()) {
+      throw std::invalid_argument("effect list '" + list +
+                                  "' has an empty entry (e.g. quadratic-viscous,position-ripple)");
+    }
+    const Effect effect = ParseEffect(item);
+    for (const auto& other : effects) {
+      if (other.kind == effect.kind) {
+        throw std::invalid_argument("effect list '" + list + "' names " +
+                                    InfoOf(effect.kind).name + " twice");
+      }
+    }
+    effects.push_back(effect);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return effects;
+}
+
+std::string EffectSpecification(const Effect& effect) {
+  std::string text = InfoOf(effect.kind).name;
+  if (effect.kind == EffectKind::kPositionRipple && effect.harmonics != Effect{}.harmonics) {
+    text += ":harmonics=" + std::to_string(effect.harmonics);
+  }
+  if (effect.kind == EffectKind::kTemperature && std::isfinite(effect.reference_temperature)) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.10g", effect.reference_temperature);
+    text += std::string(":reference=") + value;
+  }
+  return text;
+}
+
+}  // namespace frictune

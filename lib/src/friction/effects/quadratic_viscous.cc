@@ -1,0 +1,28 @@
+#include "frictune/friction/effects/quadratic_viscous.h"
+
+namespace frictune::effects {
+
+EffectInfo QuadraticViscous::Info() {
+  return {EffectKind::kQuadraticViscous, "quadratic-viscous", "cq v |v|, per branch",
+          "drag that grows with the square of speed, from churning and turbulent flow of the "
+          "lubricant",
+          {}, "",
+          "Bo and Pavelescu, Wear 82, 1982; Olsson et al., European Journal of Control 4, "
+          "1998 (velocity-dependent friction beyond the linear viscous term)"};
+}
+
+std::vector<ParameterSpec> QuadraticViscous::Parameters(const Effect&, const DataScale& scale) {
+  const double bound = 2.0 * scale.torque / (scale.max_speed * scale.max_speed);
+  std::vector<ParameterSpec> specs;
+  for (const auto& [name, group] : {std::pair{"cq_pos", ParameterGroup::kPositive},
+                                    std::pair{"cq_neg", ParameterGroup::kNegative}}) {
+    ParameterSpec spec{name, "N*m*s^2/rad^2", "quadratic drag coefficient", group};
+    spec.lower = -bound;
+    spec.upper = bound;
+    spec.initial = 0.0;
+    specs.push_back(spec);
+  }
+  return specs;
+}
+
+}  // namespace frictune::effects

@@ -1,0 +1,133 @@
+#include "frictune/friction/model_json.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace frictune {
+
+nlohmann::json ModelToJson(const FrictionModel& model) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Effect& effect : model.effects()) list.push_back(EffectSpecification(effect));
+  return list;
+}
+
+FrictionModel ModelFromJson(const nlohmann::json& list, const std::string& source) {
+  if (!list.is_array()) {
+    throw std::invalid_argument(source + ": \"model\" must be a list of effect names, while " +
+                                list.dump() + " was given");
+  }
+  std::vector<Effect> effects;
+  for (const auto& entry : list) {
+    if (!entry.is_string()) {
+      throw std::invalid_argument(source + ": \"model\" entry " + entry.dump() +
+                                  " is not an effect name");
+    }
+    try {
+      effects.push_back(ParseEffect(entry.get<std::string>()));
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(source + ": " + error.what());
+    }
+  }
+  try {
+    return FrictionModel(effects);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(source + ": " + error.what());
+  }
+}
+
+ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
+                                              const std::string& source) {
+  const bool is_fit = json.is_object() && json.contains("params");
+  const nlohmann::json& params = is_fit ? json.at("params") : json;
+  if (!params.is_object()) {
+    throw std::invalid_argument(source + ": expected an object of friction parameters");
+  }
+  ParameterizedModel result;
+  if (is_fit && json.contains("model")) {
+    result.model = ModelFromJson(json.at("model"), source);
+  } else if (!is_fit) {
+    // A plain object: the effects whose parameters it names.
+    std::vector<Effect> effects;
+    for (const EffectInfo& info : EffectLibrary()) {
+      Effect effect;
+      effect.kind = info.kind;
+      const FrictionModel probe({effect});
+      const std::string first = probe.ParameterNames()[StribeckParameters::kSize];
+      if (params.contains(first)) effects.push_back(effect);
+    }
+    result.model = FrictionModel(effects);
+  }
+  if (result.model.Has(EffectKind::kTemperature) &&
+      !std::isfinite(result.model.Find(EffectKind::kTemperature)->reference_temperature)) {
+    throw std::invalid_argument(source + ": the temperature effect needs its reference "
+                                "temperature (\"temperature:reference=T0\" in \"model\")");
+  }
+  const std::vector<std::string> names = result.model.ParameterNames();
+  result.params.resize(names.size());
+  std::vector<bool> known(names.size(), false);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!params.contains(names[i])) {
+      throw std::invalid_argument(source + ": missing parameter '" + names[i] + "'");
+    }
+    const nlohmann::json& value = params.at(names[i]);
+    if (value.is_null()) continue;
+    if (!value.is_number() || !std::isfinite(value.get<double>())) {
+      throw std::invalid_argument(source + ": parameter '" + names[i] + "' is " + value.dump() +
+                                  ", not a finite number");
+    }
+    result.params[i] = value.get<double>();
+    known[i] = true;
+  }
+  // A branch without data was reported as nulls: it mirrors the branch that was fitted.
+  const ParameterLayout layout = result.model.Layout(DataScale{});
+  for (int missing = 0; missing < 2; ++missing) {
+    const ParameterGroup group = missing == 0 ? ParameterGroup::kPositive : ParameterGroup::kNegative;
+    bool any_null = false;
+    for (int i = 0; i < layout.size(); ++i) {
+      if (layout[i].group == group && !known[i]) any_null = true;
+    }
+    if (!any_null) continue;
+    for (int i = 0; i < layout.size(); ++i) {
+      if (layout[i].group == ParameterGroup::kShared && !known[i]) {
+        throw std::invalid_argument(source + ": parameter '" + names[i] + "' is null");
+      }
+      if (layout[i].group != group) continue;
+      // The partner of a branch parameter: the same name with the other suffix.
+      const std::string& name = names[i];
+      const std::string partner =
+          name.substr(0, name.size() - 4) + (missing == 0 ? "_neg" : "_pos");
+      const int j = layout.IndexOf(partner);
+      if (!known[j]) {
+        throw std::invalid_argument(source + ": parameters '" + name + "' and '" + partner +
+                                    "' are both null: neither branch was identified");
+      }
+      result.params[i] = result.params[j];
+      known[i] = true;
+    }
+    result.notes.push_back(std::string(source) + ": the " +
+                           (missing == 0 ? "positive" : "negative") +
+                           " branch was not identified (null parameters); it mirrors the " +
+                           (missing == 0 ? "negative" : "positive") + " branch");
+  }
+  return result;
+}
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::invalid_argument(path + ": cannot open file");
+  try {
+    return nlohmann::json::parse(file);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw std::invalid_argument(path + ": not valid JSON (" + error.what() + ")");
+  }
+}
+
+ParameterizedModel PaperTable2Model() {
+  ParameterizedModel table2;
+  const StribeckParameters p = StribeckParameters::PaperTable2();
+  table2.params.assign(p.values.begin(), p.values.end());
+  return table2;
+}
+
+}  // namespace frictune

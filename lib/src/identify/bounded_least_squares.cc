@@ -1,0 +1,100 @@
+#include "frictune/identify/bounded_least_squares.h"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace frictune {
+namespace {
+
+enum class State { kFree, kLower, kUpper };
+
+// Minimises over the free variables with the others held: G_FF x_F = g_F - G_FB x_B.
+Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
+                          const std::vector<State>& state, const Eigen::VectorXd& x) {
+  std::vector<int> free;
+  for (int i = 0; i < static_cast<int>(state.size()); ++i) {
+    if (state[i] == State::kFree) free.push_back(i);
+  }
+  Eigen::VectorXd target = x;
+  if (free.empty()) return target;
+  const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd Gff(n, n);
+  Eigen::VectorXd rhs(n);
+  for (int r = 0; r < n; ++r) {
+    rhs[r] = g[free[r]];
+    for (int c = 0; c < static_cast<int>(state.size()); ++c) {
+      if (state[c] != State::kFree) rhs[r] -= G(free[r], c) * x[c];
+    }
+    for (int c = 0; c < n; ++c) Gff(r, c) = G(free[r], free[c]);
+  }
+  const Eigen::VectorXd solution = Gff.completeOrthogonalDecomposition().solve(rhs);
+  for (int r = 0; r < n; ++r) target[free[r]] = solution[r];
+  return target;
+}
+
+}  // namespace
+
+Eigen::VectorXd BoundedLeastSquares(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
+                                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  const int n = static_cast<int>(g.size());
+  // Start at the unconstrained minimum clipped into the box, with the clipped variables
+  // on their bounds.
+  std::vector<State> state(n, State::kFree);
+  Eigen::VectorXd x = SolveFree(G, g, state, Eigen::VectorXd::Zero(n));
+  for (int i = 0; i < n; ++i) {
+    if (x[i] <= lower[i]) {
+      x[i] = lower[i];
+      state[i] = State::kLower;
+    } else if (x[i] >= upper[i]) {
+      x[i] = upper[i];
+      state[i] = State::kUpper;
+    }
+  }
+  const double scale = std::max(1.0, G.diagonal().cwiseAbs().maxCoeff());
+  for (int iteration = 0; iteration < 10 * n + 10; ++iteration) {
+    // Inner loop: minimise over the free set, stepping back to the box when the minimum
+    // leaves it and holding the variable that hit its bound.
+    for (int inner = 0; inner <= n; ++inner) {
+      const Eigen::VectorXd target = SolveFree(G, g, state, x);
+      double step = 1.0;
+      int blocking = -1;
+      for (int i = 0; i < n; ++i) {
+        if (state[i] != State::kFree) continue;
+        const double d = target[i] - x[i];
+        if (target[i] < lower[i] && d < 0.0) {
+          const double t = (lower[i] - x[i]) / d;
+          if (t < step) step = t, blocking = i;
+        } else if (target[i] > upper[i] && d > 0.0) {
+          const double t = (upper[i] - x[i]) / d;
+          if (t < step) step = t, blocking = i;
+        }
+      }
+      x += std::max(step, 0.0) * (target - x);
+      if (blocking < 0) break;
+      const bool at_lower = target[blocking] < lower[blocking];
+      x[blocking] = at_lower ? lower[blocking] : upper[blocking];
+      state[blocking] = at_lower ? State::kLower : State::kUpper;
+    }
+    // KKT: the descent direction w = g - G x must point out of the box at every bound.
+    const Eigen::VectorXd w = g - G * x;
+    int release = -1;
+    double worst = 1e-13 * scale * std::max(1.0, x.cwiseAbs().maxCoeff());
+    for (int i = 0; i < n; ++i) {
+      const double violation = state[i] == State::kLower   ? w[i]
+                               : state[i] == State::kUpper ? -w[i]
+                                                           : 0.0;
+      if (violation > worst) {
+        worst = violation;
+        release = i;
+      }
+    }
+    if (release < 0) break;
+    state[release] = State::kFree;
+  }
+  return x;
+}
+
+}  // namespace frictune

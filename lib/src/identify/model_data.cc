@@ -1,0 +1,166 @@
+#include "frictune/identify/model_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "frictune/data/csv_reader.h"
+#include "frictune/data/differentiate.h"
+#include "frictune/identify/position_period.h"
+#include "frictune/identify/objective.h"
+#include "frictune/identify/separable_identifier.h"
+
+namespace frictune {
+namespace {
+
+const std::vector<double>* Signal(const Measurements& data, const std::string& name) {
+  const auto found = data.signals.find(name);
+  return found == data.signals.end() ? nullptr : &found->second;
+}
+
+std::string ColumnsPresent(const Measurements& data) {
+  std::string columns = "speed, torque";
+  for (const auto& [name, values] : data.signals) columns += ", " + name;
+  return columns;
+}
+
+// True when `data` has a column of the '|' alternatives in `columns`.
+bool HasColumn(const Measurements& data, const std::string& columns) {
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = columns.find('|', begin);
+    if (Signal(data, columns.substr(begin, end - begin))) return true;
+    if (end == std::string::npos) return false;
+    begin = end + 1;
+  }
+}
+
+std::string Readable(const std::string& columns) {
+  std::string text = columns;
+  const auto bar = text.find('|');
+  if (bar != std::string::npos) text = text.substr(0, bar) + "' or '" + text.substr(bar + 1);
+  return "'" + text + "'";
+}
+
+void CheckIncreasing(const Measurements& data, const std::vector<double>& time,
+                     const std::string& effect) {
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (!(time[i] > time[i - 1])) {
+      const int line = i < data.line.size() ? data.line[i] : 0;
+      throw DataError(data.source + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+                      effect + " needs a time-ordered log, but time does not increase here (" +
+                      std::to_string(time[i]) + " s after " + std::to_string(time[i - 1]) +
+                      " s)");
+    }
+  }
+}
+
+}  // namespace
+
+ModelData PrepareModelData(const Measurements& data, const FrictionModel& model) {
+  for (const Effect& effect : model.effects()) {
+    for (const std::string& columns : InfoOf(effect.kind).columns) {
+      if (!HasColumn(data, columns)) {
+        throw DataError(data.source + ": effect " + InfoOf(effect.kind).name + " needs the " +
+                        Readable(columns) + " column, which the data lack (columns: " +
+                        ColumnsPresent(data) + ")");
+      }
+    }
+  }
+  ModelData prepared;
+  prepared.source = data.source;
+  prepared.torque = data.torque;
+  prepared.samples.resize(data.size());
+  const auto fill = [&](const char* name, double FrictionSample::*field, bool* has) {
+    const std::vector<double>* values = Signal(data, name);
+    *has = values != nullptr;
+    if (!values) return;
+    for (std::size_t i = 0; i < data.size(); ++i) prepared.samples[i].*field = (*values)[i];
+  };
+  for (std::size_t i = 0; i < data.size(); ++i) prepared.samples[i].speed = data.speed[i];
+  fill("time", &FrictionSample::time, &prepared.has_time);
+  fill("position", &FrictionSample::position, &prepared.has_position);
+  fill("temperature", &FrictionSample::temperature, &prepared.has_temperature);
+  fill("load", &FrictionSample::load, &prepared.has_load);
+  fill("acceleration", &FrictionSample::acceleration, &prepared.has_acceleration);
+  if (model.IsDynamic()) CheckIncreasing(data, *Signal(data, "time"), "lugre");
+  if (model.Has(EffectKind::kInertia) && !prepared.has_acceleration) {
+    const std::vector<double>& time = *Signal(data, "time");
+    CheckIncreasing(data, time, "inertia (differentiating speed over time)");
+    const std::vector<double> acceleration = SmoothDerivative(time, data.speed);
+    for (std::size_t i = 0; i < data.size(); ++i) prepared.samples[i].acceleration = acceleration[i];
+    prepared.has_acceleration = true;
+  }
+  return prepared;
+}
+
+DataScale ScaleOf(const Measurements& data) {
+  DataScale scale;
+  scale.torque = data.MaxAbsTorque() > 0.0 ? data.MaxAbsTorque() : 1.0;
+  scale.min_speed = data.MinAbsSpeed() > 0.0 ? data.MinAbsSpeed() : 0.01;
+  scale.max_speed = data.MaxAbsSpeed() > 0.0 ? data.MaxAbsSpeed() : 1.0;
+  if (const auto* t = Signal(data, "temperature"); t && !t->empty()) {
+    const auto [low, high] = std::minmax_element(t->begin(), t->end());
+    scale.temperature_span = *high - *low;
+    double sum = 0.0;
+    for (double value : *t) sum += value;
+    scale.temperature_mean = sum / static_cast<double>(t->size());
+  }
+  if (const auto* m = Signal(data, "load")) {
+    for (double value : *m) scale.max_load = std::max(scale.max_load, std::abs(value));
+  }
+  if (const auto* a = Signal(data, "acceleration")) {
+    for (double value : *a) scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
+  } else if (const auto* t = Signal(data, "time"); t && data.size() >= 3) {
+    try {
+      for (double value : SmoothDerivative(*t, data.speed)) {
+        scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
+      }
+    } catch (const std::invalid_argument&) {
+      // Not a time-ordered log: the inertia effect will say so when it is asked for.
+    }
+  }
+  if (const auto* x = Signal(data, "position"); x && !x->empty()) {
+    const auto [low, high] = std::minmax_element(x->begin(), x->end());
+    scale.position_span = *high - *low;
+    // The period the ripple is searched around: the strongest in the base model's
+    // residual (the exact separable fit, so that no Stribeck shape is mistaken for it).
+    if (scale.position_span > 0.0 && data.CountPositive() + data.CountNegative() >= 16) {
+      try {
+        const FrictionModel base;
+        const ParameterLayout layout = base.Layout(scale);
+        const ModelData prepared = PrepareModelData(data, base);
+        IdentifyProblem problem;
+        problem.data = &prepared;
+        problem.model = base;
+        problem.bounds = layout.DefaultBounds();
+        const Fit fit = SeparableIdentifier(SeparableIdentifier::Options{}).Identify(problem);
+        const std::vector<double> residual = ModelResiduals(base, fit.params, prepared);
+        scale.position_period = FindPositionPeriod(*x, residual).period;
+      } catch (const std::invalid_argument&) {
+        // Too few speeds for the base model: the ripple keeps its wide default box.
+      }
+    }
+  }
+  return scale;
+}
+
+ApplicableEffects EffectsApplicableTo(const Measurements& data) {
+  ApplicableEffects result;
+  for (const EffectInfo& info : EffectLibrary()) {
+    std::string missing;
+    for (const std::string& columns : info.columns) {
+      if (!HasColumn(data, columns)) missing = columns;
+    }
+    if (missing.empty()) {
+      Effect effect;
+      effect.kind = info.kind;
+      result.effects.push_back(effect);
+    } else {
+      result.skipped.push_back(info.name + ": needs the " + Readable(missing) + " column");
+    }
+  }
+  return result;
+}
+
+}  // namespace frictune

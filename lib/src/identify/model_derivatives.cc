@@ -1,0 +1,41 @@
+#include "frictune/identify/model_derivatives.h"
+
+#include "model_residual.h"
+
+namespace frictune {
+
+struct ModelDerivatives::Impl {
+  Impl(const FrictionModel& m, const ModelData& d)
+      : model(m), data(d), residuals(internal::MakeLogResiduals(&model, &data)) {}
+  FrictionModel model;
+  ModelData data;
+  std::unique_ptr<ceres::CostFunction> residuals;  // every row's e_I
+};
+
+ModelDerivatives::ModelDerivatives(const FrictionModel& model, const ModelData& data)
+    : impl_(std::make_unique<Impl>(model, data)) {}
+
+ModelDerivatives::~ModelDerivatives() = default;
+
+Eigen::MatrixXd ModelDerivatives::ResidualJacobian(const double* p) const {
+  const auto rows = static_cast<Eigen::Index>(impl_->data.size());
+  const int columns = impl_->model.ParameterCount();
+  Eigen::VectorXd residuals(rows);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, columns);
+  double* jacobians[] = {jacobian.data()};
+  impl_->residuals->Evaluate(&p, residuals.data(), jacobians);
+  return jacobian;
+}
+
+double ModelDerivatives::CostAndGradient(const double* p, double* gradient) const {
+  const auto rows = static_cast<Eigen::Index>(impl_->data.size());
+  const int columns = impl_->model.ParameterCount();
+  Eigen::VectorXd residuals(rows);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, columns);
+  double* jacobians[] = {jacobian.data()};
+  impl_->residuals->Evaluate(&p, residuals.data(), jacobians);
+  Eigen::Map<Eigen::VectorXd>(gradient, columns) = jacobian.transpose() * residuals;
+  return 0.5 * residuals.squaredNorm();
+}
+
+}  // namespace frictune
