@@ -8,12 +8,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/genetic_identifier.h"
+#include "frictune/identify/model_data.h"
 #include "frictune/identify/objective.h"
 
 #ifdef FRICTUNE_HAVE_PAGMO
@@ -35,12 +37,27 @@ const Measurements& Table2Sweep() {
   return data;
 }
 
+const ModelData& Table2Data() {
+  static const ModelData data = PrepareModelData(Table2Sweep(), FrictionModel());
+  return data;
+}
+
+const ParameterBounds& Table2Bounds() {
+  static const ParameterBounds bounds = DefaultBounds(FrictionModel(), ScaleOf(Table2Sweep()));
+  return bounds;
+}
+
+const ModelObjective& Table2Objective() {
+  static const ModelObjective objective(FrictionModel(), Table2Data());
+  return objective;
+}
+
 // A population's worth of parameter vectors drawn uniformly in the default bounds.
-std::vector<StribeckParameters> RandomPoints(int count) {
-  const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
+std::vector<std::vector<double>> RandomPoints(int count) {
+  const ParameterBounds& bounds = Table2Bounds();
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<StribeckParameters> points(count);
+  std::vector<std::vector<double>> points(count, std::vector<double>(StribeckParameters::kSize));
   for (auto& p : points) {
     for (int i = 0; i < StribeckParameters::kSize; ++i) {
       p[i] = bounds.lower[i] + unit(rng) * (bounds.upper[i] - bounds.lower[i]);
@@ -51,8 +68,8 @@ std::vector<StribeckParameters> RandomPoints(int count) {
 
 // items_per_second: samples per second (1e9 / items_per_second = ns per sample).
 void BM_StribeckCost(benchmark::State& state) {
-  const StribeckObjective objective(Table2Sweep());
-  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
+  const ModelObjective& objective = Table2Objective();
+  const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(objective.Cost(points[i].data()));
@@ -64,8 +81,8 @@ BENCHMARK(BM_StribeckCost);
 
 // The floor: the same 3,000,000 cost evaluations as the paper's GA, in a bare loop.
 void BM_CostFloor(benchmark::State& state) {
-  const StribeckObjective objective(Table2Sweep());
-  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
+  const ModelObjective& objective = Table2Objective();
+  const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
   for (auto _ : state) {
     double sum = 0.0;
     for (int t = 0; t < kGenerations; ++t) {
@@ -83,8 +100,8 @@ Fit RunGa(int generations, int threads, std::uint64_t seed) {
   options.threads = threads;
   options.seed = seed;
   IdentifyProblem problem;
-  problem.data = &Table2Sweep();
-  problem.bounds = DefaultStribeckBounds(Table2Sweep());
+  problem.data = &Table2Data();
+  problem.bounds = Table2Bounds();
   return GeneticIdentifier(options).Identify(problem);
 }
 
@@ -112,33 +129,76 @@ void BM_PaperGa(benchmark::State& state) {
 BENCHMARK(BM_PaperGa)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
     ->Iterations(10);
 
+// The same GA on the base model written out by hand, as frictune did before the
+// composable model: the vectorised branch terms called directly, ln vs decoded inline.
+// BM_PaperGa/threads:1 over this is what the model's layout and dispatch cost the GA.
+void BM_PaperGaBasePath(benchmark::State& state) {
+  const ModelObjective& objective = Table2Objective();
+  BoxProblem box;
+  box.lower = Table2Bounds().lower;
+  box.upper = Table2Bounds().upper;
+  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
+    box.lower[i] = std::log(box.lower[i]);
+    box.upper[i] = std::log(box.upper[i]);
+  }
+  auto decode = [](const double* z, double* x) {
+    for (int i = 0; i < StribeckParameters::kSize; ++i) x[i] = z[i];
+    x[StribeckParameters::kVsPos] = std::exp(z[StribeckParameters::kVsPos]);
+    x[StribeckParameters::kVsNeg] = std::exp(z[StribeckParameters::kVsNeg]);
+  };
+  box.cost = [&](const double* z) {
+    double x[StribeckParameters::kSize];
+    decode(z, x);
+    return objective.Cost(x);
+  };
+  box.block_of = {0, 0, 0, 0, 1, 1, 1, 1};
+  box.block_cost = [&](int branch, const double* z) {
+    double x[StribeckParameters::kSize];
+    decode(z, x);
+    return objective.BlockCost(branch, x);
+  };
+  std::uint64_t seed = 1;
+  double global = 0.0;
+  for (auto _ : state) {
+    GeneticAlgorithm::Options options;
+    options.threads = 1;
+    options.seed = seed++;
+    global += GeneticAlgorithm(options).Minimize(box).cost < kGlobalBasin;
+  }
+  state.counters["global_share"] = global / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PaperGaBasePath)->Unit(benchmark::kMillisecond)->Iterations(10);
+
 #ifdef FRICTUNE_HAVE_PAGMO
 std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {
-  const StribeckBounds bounds = DefaultStribeckBounds(Table2Sweep());
-  return {{bounds.lower.values.begin(), bounds.lower.values.end()},
-          {bounds.upper.values.begin(), bounds.upper.values.end()}};
+  const ParameterBounds& bounds = Table2Bounds();
+  return {bounds.lower, bounds.upper};
 }
 
 // The same problem for pagmo2: J_e of eq. (29) by frictune's vectorised objective, over
 // the same default bounds.
 struct StribeckPagmoProblem {
-  StribeckPagmoProblem() : objective(std::make_shared<StribeckObjective>(Table2Sweep())) {}
+  StribeckPagmoProblem()
+      : objective(std::make_shared<ModelObjective>(FrictionModel(), Table2Data())) {}
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     return {objective->Cost(x.data())};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return PagmoBounds();
   }
-  std::shared_ptr<StribeckObjective> objective;
+  std::shared_ptr<ModelObjective> objective;
 };
 
 // The same J_e written as a user of pagmo2 would: a loop over the samples of eq. (28).
 struct PlainStribeckPagmoProblem {
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    static const FrictionModel base;
     const Measurements& data = Table2Sweep();
     double sum = 0.0;
     for (std::size_t i = 0; i < data.size(); ++i) {
-      const double e = data.torque[i] - StribeckTorque(x.data(), data.speed[i]);
+      FrictionSample sample;
+      sample.speed = data.speed[i];
+      const double e = data.torque[i] - base.Torque(x.data(), sample);
       sum += e * e;
     }
     return {0.5 * sum};

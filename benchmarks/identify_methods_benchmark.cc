@@ -7,6 +7,7 @@
 #include <string>
 
 #include "frictune/data/csv_reader.h"
+#include "frictune/identify/bounds.h"
 #include "frictune/identify/ceres_identifier.h"
 #include "frictune/identify/genetic_identifier.h"
 #include "frictune/identify/nlopt_identifier.h"
@@ -22,10 +23,15 @@ const Measurements& Table2Sweep() {
   return data;
 }
 
+const ModelData& Table2Data() {
+  static const ModelData data = PrepareModelData(Table2Sweep(), FrictionModel());
+  return data;
+}
+
 IdentifyProblem DefaultProblem() {
   IdentifyProblem problem;
-  problem.data = &Table2Sweep();
-  problem.bounds = DefaultStribeckBounds(Table2Sweep());
+  problem.data = &Table2Data();
+  problem.bounds = DefaultBounds(FrictionModel(), ScaleOf(Table2Sweep()));
   return problem;
 }
 
@@ -100,7 +106,7 @@ void BM_UncertaintyAtTheOptimum(benchmark::State& state) {
   const IdentifyProblem problem = DefaultProblem();
   const Fit fit = SeparableIdentifier({}).Identify(problem);
   for (auto _ : state) {
-    const FitUncertainty uncertainty = EstimateUncertainty(*problem.data, fit.params, problem.bounds);
+    const FitUncertainty uncertainty = EstimateUncertainty(problem.model, *problem.data, fit.params, problem.bounds);
     benchmark::DoNotOptimize(uncertainty);
   }
 }

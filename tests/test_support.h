@@ -2,6 +2,10 @@
 
 #include <string>
 
+#include "frictune/data/speed_sweep.h"
+#include "frictune/friction/friction_model.h"
+#include "frictune/friction/synthetic.h"
+
 namespace frictune::testing {
 
 // A file of the source tree, e.g. SourcePath("data/example_sweep.csv").
@@ -16,6 +20,24 @@ inline std::string Table2SweepPath() { return SourcePath("data/table2_n100.csv")
 // True in the AddressSanitizer + UndefinedBehaviorSanitizer build, where numerical code
 // runs a hundred times slower. Statistical tests of full-length optimiser runs skip there:
 // the optimised build runs them, and shorter runs of the same code cover memory safety.
+// The base model of eq. (25) at one speed.
+inline double BaseTorque(const double* x, double speed) {
+  FrictionSample sample;
+  sample.speed = speed;
+  return FrictionModel().Torque(x, sample);
+}
+
+// A synthetic constant-speed sweep of the base model: one row per speed of `speeds`
+// (ParseSpeedSweep's form) with seeded Gaussian torque noise of sd `noise` [N*m].
+inline Measurements StribeckSweep(const StribeckParameters& params, const std::string& speeds,
+                                  double noise, std::uint64_t seed) {
+  ParameterizedModel truth;
+  truth.params.assign(params.values.begin(), params.values.end());
+  SyntheticMotion motion;
+  motion.speeds = ParseSpeedSweep(speeds);
+  return GenerateMeasurements(truth, motion, noise, seed);
+}
+
 constexpr bool kSanitized =
 #ifdef FRICTUNE_SANITIZED
     true;

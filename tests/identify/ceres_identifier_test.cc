@@ -4,7 +4,6 @@
 
 #include <random>
 
-#include "frictune/data/synthetic.h"
 #include "frictune/identify/separable_identifier.h"
 #include "test_problems.h"
 
@@ -22,14 +21,14 @@ double SeparableCost(const IdentifyProblem& problem) {
 
 TEST(CeresIdentifier, FromTheDataDerivedGuessReachesTheExactOptimumWithin1e9) {
   const Measurements data = testing::Table2Sweep();
-  const IdentifyProblem problem = DefaultProblem(data);
+  const testing::OwnedProblem problem(data);
   const Fit fit = CeresIdentifier({}).Identify(problem);
   EXPECT_LT(RelativeDifference(fit.cost, SeparableCost(problem)), 1e-9);
 }
 
 TEST(CeresIdentifier, DoglegReachesTheSameOptimum) {
   const Measurements data = testing::Table2Sweep();
-  const IdentifyProblem problem = DefaultProblem(data);
+  const testing::OwnedProblem problem(data);
   CeresIdentifier::Options options;
   options.trust_region = CeresIdentifier::TrustRegion::kDogleg;
   EXPECT_LT(RelativeDifference(CeresIdentifier(options).Identify(problem).cost,
@@ -59,7 +58,7 @@ TEST(CeresIdentifier, CarriesTheSolverSummaryInTheFit) {
 // 0.05 N*m discounts them; least squares is pulled off.
 TEST(CeresIdentifier, RobustLossesResistTenPercentGrossOutliersWhereLeastSquaresDoesNot) {
   const StribeckParameters truth = StribeckParameters::PaperTable2();
-  Measurements data = GenerateStribeckSweep(truth, ParseSpeedSweep("log:0.02:5:50"), 0.001, 3);
+  Measurements data = testing::StribeckSweep(truth, "log:0.02:5:50", 0.001, 3);
   std::mt19937_64 rng(4);
   std::vector<std::size_t> rows(data.size());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
@@ -68,7 +67,7 @@ TEST(CeresIdentifier, RobustLossesResistTenPercentGrossOutliersWhereLeastSquares
     const double size = std::uniform_real_distribution<double>(1.0, 3.0)(rng);
     data.torque[rows[k]] += k % 2 == 0 ? size : -size;
   }
-  const IdentifyProblem problem = DefaultProblem(data);
+  const testing::OwnedProblem problem(data);
 
   auto worst_error = [&truth](const Fit& fit) {
     double worst = 0.0;

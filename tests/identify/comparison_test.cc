@@ -22,7 +22,7 @@ TEST(CompareMethods, OnMeasuredDrivesNoMethodBeatsTheExactSolver) {
                             "_steady_state.csv"),
         Drive{}, nullptr);
     const MethodComparison comparison =
-        CompareMethods(data, DefaultStribeckBounds(data), methods, options);
+        CompareMethods(data, FrictionModel(), ScaleOf(data), DefaultBounds(FrictionModel(), ScaleOf(data)), methods, options);
     ASSERT_EQ(comparison.fits.size(), methods.size());
     const Fit& separable = comparison.fits[4];
     for (std::size_t i = 0; i < methods.size(); ++i) {
@@ -43,7 +43,7 @@ TEST(CompareMethods, ParsesAMethodListAndRejectsAnEmptyEntry) {
 
 TEST(CompareMethods, ChecksEveryMethodBeforeRunningAny) {
   const Measurements data = testing::Table2Sweep();
-  EXPECT_THROW(CompareMethods(data, DefaultStribeckBounds(data), {"separable", "nlopt:NOPE"}, {}),
+  EXPECT_THROW(CompareMethods(data, FrictionModel(), ScaleOf(data), DefaultBounds(FrictionModel(), ScaleOf(data)), {"separable", "nlopt:NOPE"}, {}),
                std::invalid_argument);
 }
 

@@ -5,9 +5,8 @@
 #include <cmath>
 
 #include "frictune/data/csv_reader.h"
-#include "frictune/data/synthetic.h"
 #include "frictune/identify/objective.h"
-#include "test_support.h"
+#include "test_problems.h"
 
 namespace frictune {
 namespace {
@@ -15,10 +14,8 @@ namespace {
 Fit IdentifyWithGa(const Measurements& data, std::uint64_t seed) {
   GeneticAlgorithm::Options options;  // the paper's M = 300, T = 10000
   options.seed = seed;
-  IdentifyProblem problem;
-  problem.data = &data;
-  problem.bounds = DefaultStribeckBounds(data);
-  return GeneticIdentifier(options).Identify(problem);
+  testing::OwnedProblem problem(data);
+  return GeneticIdentifier(options).Identify(*problem);
 }
 
 // Table 2 has a deceptive local minimum (J_e = 0.80 at Fc_pos = 0, vs_pos = 3.7) beside
@@ -26,8 +23,9 @@ Fit IdentifyWithGa(const Measurements& data, std::uint64_t seed) {
 TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
   if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
   const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
+  testing::OwnedProblem problem(data);
   const double truth_cost =
-      StribeckObjective(data).Cost(StribeckParameters::PaperTable2().data());
+      ModelObjective(FrictionModel(), problem.data()).Cost(testing::Table2Vector().data());
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const Fit fit = IdentifyWithGa(data, seed);
@@ -40,12 +38,11 @@ TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
 TEST(GeneticIdentifier, RecoversEveryParameterWithinTwoPercentWithoutNoise) {
   if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
   const StribeckParameters truth = StribeckParameters::PaperTable2();
-  const Measurements data =
-      GenerateStribeckSweep(truth, ParseSpeedSweep("log:0.02:5:50"), 0.0, 1);
+  const Measurements data = testing::StribeckSweep(truth, "log:0.02:5:50", 0.0, 1);
   const Fit fit = IdentifyWithGa(data, 1);
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
     EXPECT_NEAR(fit.params[i], truth[i], 0.02 * std::abs(truth[i]))
-        << StribeckParameters::Names()[i];
+        << fit.layout[i].name;
   }
 }
 
@@ -61,8 +58,8 @@ TEST(GeneticIdentifier, FitsTheMeasuredDrive1SweepWithin3PercentRms) {
 }
 
 TEST(GeneticIdentifier, LeavesABranchWithoutDataUnidentified) {
-  const Measurements all = GenerateStribeckSweep(StribeckParameters::PaperTable2(),
-                                                 ParseSpeedSweep("log:0.02:5:20"), 0.0, 1);
+  const Measurements all =
+      testing::StribeckSweep(StribeckParameters::PaperTable2(), "log:0.02:5:20", 0.0, 1);
   Measurements positive;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (all.speed[i] > 0) {
@@ -72,10 +69,8 @@ TEST(GeneticIdentifier, LeavesABranchWithoutDataUnidentified) {
   }
   GeneticAlgorithm::Options options;
   options.generations = 2000;
-  IdentifyProblem problem;
-  problem.data = &positive;
-  problem.bounds = DefaultStribeckBounds(positive);
-  const Fit fit = GeneticIdentifier(options).Identify(problem);
+  testing::OwnedProblem problem(positive);
+  const Fit fit = GeneticIdentifier(options).Identify(*problem);
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(fit.identified[i]);
   for (int i = 4; i < 8; ++i) EXPECT_FALSE(fit.identified[i]);
   EXPECT_LT(fit.rms, 1e-3);

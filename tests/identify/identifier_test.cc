@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "frictune/data/csv_reader.h"
+#include "test_problems.h"
 
 namespace frictune {
 namespace {
@@ -45,15 +46,15 @@ TEST(CheckIdentifiable, TooFewRowsForABranchIsAnError) {
   }
 }
 
-TEST(ScoreFit, MarksTheParametersOfAMissingBranchUnidentified) {
+TEST(ScoredFit, MarksTheParametersOfAMissingBranchUnidentified) {
   const Measurements data = Rows({1, 2, 3, 4});
-  Fit fit;
-  fit.params = StribeckParameters::PaperTable2();
-  ScoreFit(data, &fit);
+  testing::OwnedProblem problem(data);
+  const Fit fit = ScoredFit(*problem, "test", testing::Table2Vector());
   EXPECT_TRUE(fit.identified[StribeckParameters::kSigmaPos]);
   EXPECT_FALSE(fit.identified[StribeckParameters::kFcNeg]);
   EXPECT_EQ(fit.samples, 4u);
   EXPECT_GT(fit.cost, 0.0);
+  EXPECT_EQ(fit.Param("vs_neg"), StribeckParameters::PaperTable2()[StribeckParameters::kVsNeg]);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ Fit RunNlopt(const std::string& algorithm, const IdentifyProblem& problem) {
 // (xtol 1e-10, ftol 1e-15), so J_e agrees to far better than 1e-7.
 TEST(NloptIdentifier, GradientBasedAndDerivativeFreeAlgorithmsConvergeToTheOptimum) {
   const Measurements data = testing::Table2Sweep();
-  const IdentifyProblem problem = DefaultProblem(data);
+  const testing::OwnedProblem problem(data);
   const double optimum = SeparableIdentifier({}).Identify(problem).cost;
   for (const char* algorithm : {"LD_LBFGS", "LN_BOBYQA"}) {
     const Fit fit = RunNlopt(algorithm, problem);

@@ -24,15 +24,19 @@ PipelineOptions ShortGa() {
 class Table2Pipeline : public ::testing::Test {
  protected:
   Table2Pipeline()
-      : data_(testing::Table2Sweep()), bounds_(DefaultStribeckBounds(data_)),
-        exact_(IdentificationPipeline("separable", {}).Identify(data_, bounds_)) {}
+      : data_(testing::Table2Sweep()), scale_(ScaleOf(data_)),
+        bounds_(DefaultBounds(FrictionModel(), scale_)), exact_(Identify("separable", {})) {}
+  Fit Identify(const std::string& method, const PipelineOptions& options) const {
+    return IdentificationPipeline(method, options).Identify(data_, FrictionModel(), scale_, bounds_);
+  }
   Measurements data_;
-  StribeckBounds bounds_;
+  DataScale scale_;
+  ParameterBounds bounds_;
   Fit exact_;
 };
 
 TEST_F(Table2Pipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
-  const Fit fit = IdentificationPipeline("ga+ceres", ShortGa()).Identify(data_, bounds_);
+  const Fit fit = Identify("ga+ceres", ShortGa());
   EXPECT_LT(RelativeDifference(fit.cost, exact_.cost), 1e-9);
   EXPECT_EQ(fit.method, "ga+ceres");
   ASSERT_EQ(fit.stages.size(), 2u);
@@ -46,7 +50,7 @@ TEST_F(Table2Pipeline, GaPlusCeresReachesTheExactOptimumWithin1e9) {
 }
 
 TEST_F(Table2Pipeline, GaPlusNloptRefinesFromTheGaResult) {
-  const Fit fit = IdentificationPipeline("ga+nlopt:LN_BOBYQA", ShortGa()).Identify(data_, bounds_);
+  const Fit fit = Identify("ga+nlopt:LN_BOBYQA", ShortGa());
   EXPECT_LT(RelativeDifference(fit.cost, exact_.cost), 1e-7);
   EXPECT_LE(fit.cost, fit.stages[0].final_cost);
 }
@@ -69,6 +73,32 @@ TEST(IdentificationPipeline, RejectsMalformedMethodsWithTheReason) {
   robust.ceres.loss = CeresIdentifier::Loss::kHuber;
   EXPECT_THROW(IdentificationPipeline("separable", robust), std::invalid_argument);
   EXPECT_NO_THROW(IdentificationPipeline("separable+ceres", robust));
+}
+
+TEST_F(Table2Pipeline, SeparableOnLugreIsRefusedWithTheMethodToUse) {
+  Measurements log = data_;
+  for (std::size_t i = 0; i < log.size(); ++i) log.signals["time"].push_back(0.01 * i);
+  const FrictionModel lugre(ParseEffectList("lugre"));
+  try {
+    IdentificationPipeline("separable", {}).Identify(log, lugre, scale_,
+                                                     DefaultBounds(lugre, scale_));
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("use ga+ceres"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(Table2Pipeline, AnEffectWhoseColumnIsMissingIsADataErrorNamingBoth) {
+  const FrictionModel ripple(ParseEffectList("position-ripple"));
+  try {
+    IdentificationPipeline("separable", {}).Identify(data_, ripple, scale_,
+                                                     DefaultBounds(ripple, scale_));
+    FAIL() << "no exception";
+  } catch (const DataError& error) {
+    EXPECT_NE(std::string(error.what()).find("position-ripple needs the 'position' column"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

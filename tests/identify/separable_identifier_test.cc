@@ -7,13 +7,12 @@
 #include <Eigen/Dense>
 
 #include "frictune/identify/ceres_identifier.h"
-#include "frictune/identify/stribeck_derivatives.h"
+#include "frictune/identify/model_derivatives.h"
 #include "test_problems.h"
 
 namespace frictune {
 namespace {
 
-using testing::DefaultProblem;
 using testing::RelativeDifference;
 
 // Brute force, sharing no code with the solver: a fine log grid of vs per branch and, at
@@ -25,7 +24,7 @@ struct GridOptimum {
   double cost = 0.0;
   double vs[2] = {0.0, 0.0};
 };
-GridOptimum BruteForceGrid(const Measurements& data, const StribeckBounds& bounds, int points) {
+GridOptimum BruteForceGrid(const Measurements& data, const ParameterBounds& bounds, int points) {
   GridOptimum optimum;
   for (int branch = 0; branch < 2; ++branch) {
     const Measurements rows = testing::Branch(data, branch == 0 ? 1.0 : -1.0);
@@ -66,11 +65,11 @@ GridOptimum BruteForceGrid(const Measurements& data, const StribeckBounds& bound
 
 TEST(SeparableIdentifier, EqualsABruteForceGridSearchOnTheTable2Sweep) {
   const Measurements data = testing::Table2Sweep();
-  const IdentifyProblem problem = DefaultProblem(data);
-  const Fit fit = SeparableIdentifier({}).Identify(problem);
+  testing::OwnedProblem problem(data);
+  const Fit fit = SeparableIdentifier({}).Identify(*problem);
   // 20000 points over the vs box [0.002, 10]: a step of 0.043 % in vs, so the grid's best
   // J_e lies above the optimum by a second-order amount, far below 1e-6 relative.
-  const GridOptimum grid = BruteForceGrid(data, problem.bounds, 20000);
+  const GridOptimum grid = BruteForceGrid(data, problem->bounds, 20000);
   EXPECT_LE(fit.cost, grid.cost * (1.0 + 1e-12));
   EXPECT_LT(RelativeDifference(fit.cost, grid.cost), 1e-6);
   EXPECT_NEAR(fit.cost, 0.018188, 5e-7);  // the optimum recorded with the data
@@ -88,15 +87,15 @@ TEST(SeparableIdentifier, EqualsABruteForceGridSearchOnTheTable2Sweep) {
 // per cent above the optimum here: active bounds are where the exact solver pays off.)
 TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeresRun) {
   const Measurements data = testing::Table2Sweep();
-  IdentifyProblem problem = DefaultProblem(data);
-  problem.bounds.Apply("Fc_neg=0.5:1");
-  problem.bounds.Apply("sigma_pos=0:0.9");
+  testing::OwnedProblem owned(data);
+  IdentifyProblem problem = *owned;
+  problem.bounds = DefaultBounds(FrictionModel(), ScaleOf(data), {"Fc_neg=0.5:1", "sigma_pos=0:0.9"});
   const Fit fit = SeparableIdentifier({}).Identify(problem);
   EXPECT_EQ(fit.params[StribeckParameters::kFcNeg], 0.5);
   EXPECT_EQ(fit.params[StribeckParameters::kSigmaPos], 0.9);
 
   double gradient[StribeckParameters::kSize];
-  StribeckDerivatives(data).CostAndGradient(fit.params.data(), gradient);
+  ModelDerivatives(FrictionModel(), owned.data()).CostAndGradient(fit.params.data(), gradient);
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
     // J_e's first-order change for a relative change of 1 in the parameter.
     const double sensitivity = gradient[i] * fit.params[i];
@@ -111,7 +110,7 @@ TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeres
       // solved exactly (1e-11 measured).
       const bool speed = i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
       EXPECT_LT(std::abs(sensitivity), (speed ? 1e-4 : 1e-9) * fit.cost)
-          << StribeckParameters::Names()[i];
+          << fit.layout[i].name;
     }
   }
   IdentifyProblem from_optimum = problem;
@@ -121,7 +120,7 @@ TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeres
   const CeresIdentifier ceres({});
   std::mt19937_64 rng(5);
   for (int run = 0; run < 40; ++run) {
-    StribeckParameters start;
+    std::vector<double> start(StribeckParameters::kSize);
     for (int i = 0; i < StribeckParameters::kSize; ++i) {
       start[i] = std::uniform_real_distribution<double>(problem.bounds.lower[i],
                                                         problem.bounds.upper[i])(rng);
@@ -134,7 +133,8 @@ TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeres
 
 TEST(SeparableIdentifier, LeavesABranchWithoutDataUnidentified) {
   const Measurements positive = testing::Branch(testing::Table2Sweep(), 1.0);
-  const Fit fit = SeparableIdentifier({}).Identify(DefaultProblem(positive));
+  testing::OwnedProblem problem(positive);
+  const Fit fit = SeparableIdentifier({}).Identify(*problem);
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(fit.identified[i]);
   for (int i = 4; i < 8; ++i) EXPECT_FALSE(fit.identified[i]);
   EXPECT_LT(fit.rms, 0.03);

@@ -2,29 +2,42 @@
 
 #include <gtest/gtest.h>
 
-#include "frictune/data/synthetic.h"
 #include <Eigen/Dense>
 
 #include "frictune/identify/separable_identifier.h"
-#include "frictune/identify/stribeck_derivatives.h"
+#include "frictune/identify/bounds.h"
+#include "frictune/identify/model_derivatives.h"
 #include "test_problems.h"
 
 namespace frictune {
 namespace {
 
-using testing::DefaultProblem;
+ParameterBounds BoundsOf(const Measurements& data, const std::vector<std::string>& set = {}) {
+  return DefaultBounds(FrictionModel(), ScaleOf(data), set);
+}
 
-Fit FitExactly(const Measurements& data, const StribeckBounds& bounds) {
+Fit FitExactly(const Measurements& data, const ParameterBounds& bounds) {
+  const ModelData prepared = PrepareModelData(data, FrictionModel());
   IdentifyProblem problem;
-  problem.data = &data;
+  problem.data = &prepared;
   problem.bounds = bounds;
   return SeparableIdentifier({}).Identify(problem);
 }
 
+FitUncertainty Estimate(const Measurements& data, const std::vector<double>& params,
+                        const ParameterBounds& bounds) {
+  return EstimateUncertainty(FrictionModel(), PrepareModelData(data, FrictionModel()), params,
+                             bounds);
+}
+
 // The paper's Table 2 curve, measured at `speeds`, with noise sd 0.02 N*m.
 Measurements Sweep(const std::string& speeds, std::uint64_t seed) {
-  return GenerateStribeckSweep(StribeckParameters::PaperTable2(), ParseSpeedSweep(speeds), 0.02,
-                               seed);
+  return testing::StribeckSweep(StribeckParameters::PaperTable2(), speeds, 0.02, seed);
+}
+
+const std::vector<std::string>& Names() {
+  static const std::vector<std::string> names = FrictionModel().ParameterNames();
+  return names;
 }
 
 // Over 50 noise draws a 95 % interval should miss the truth about 2.5 times; at least
@@ -37,19 +50,19 @@ TEST(Uncertainty, NinetyFivePercentIntervalsCoverTheTruthInAtLeast85PercentOfDra
   constexpr int kDraws = 50;
   for (int seed = 1; seed <= kDraws; ++seed) {
     const Measurements data = Sweep("log:0.02:5:50", 1000 + seed);
-    const StribeckBounds bounds = DefaultStribeckBounds(data);
+    const ParameterBounds bounds = BoundsOf(data);
     const Fit fit = FitExactly(data, bounds);
-    const FitUncertainty u = EstimateUncertainty(data, fit.params, bounds);
+    const FitUncertainty u = Estimate(data, fit.params, bounds);
     EXPECT_EQ(u.degrees_of_freedom, 92);
     mean_variance += u.residual_variance / kDraws;
     for (int i = 0; i < StribeckParameters::kSize; ++i) {
       const ParameterUncertainty& p = u.parameters[i];
-      EXPECT_TRUE(p.well_identified) << StribeckParameters::Names()[i] << ": " << p.reason;
+      EXPECT_TRUE(p.well_identified) << Names()[i] << ": " << p.reason;
       if (p.well_identified && p.lower <= truth[i] && truth[i] <= p.upper) ++covered[i];
     }
   }
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    EXPECT_GE(covered[i], 43) << StribeckParameters::Names()[i] << " covered " << covered[i]
+    EXPECT_GE(covered[i], 43) << Names()[i] << " covered " << covered[i]
                               << " of " << kDraws;
   }
   // s^2 estimates the noise variance 0.02^2; its mean over 50 draws is within 10 %.
@@ -63,8 +76,8 @@ TEST(Uncertainty, FlagsABranchMeasuredOnlyAtHighSpeedsAsPoorlyIdentified) {
   const Measurements data = Sweep("-5,-3,-2,-1.5,-1,-0.7,-0.5,-0.3,-0.2,-0.1,-0.05,-0.02,"
                                   "2,2.5,3,3.5,4,4.5,5",
                                   1);
-  const StribeckBounds bounds = DefaultStribeckBounds(data);
-  const FitUncertainty u = EstimateUncertainty(data, FitExactly(data, bounds).params, bounds);
+  const ParameterBounds bounds = BoundsOf(data);
+  const FitUncertainty u = Estimate(data, FitExactly(data, bounds).params, bounds);
   int flagged = 0;
   for (int i = 0; i < 4; ++i) {
     if (!u.parameters[i].well_identified) {
@@ -75,7 +88,7 @@ TEST(Uncertainty, FlagsABranchMeasuredOnlyAtHighSpeedsAsPoorlyIdentified) {
   EXPECT_GE(flagged, 1);
   for (int i = 4; i < 8; ++i) {
     EXPECT_TRUE(u.parameters[i].well_identified)
-        << StribeckParameters::Names()[i] << ": " << u.parameters[i].reason;
+        << Names()[i] << ": " << u.parameters[i].reason;
   }
 }
 
@@ -84,10 +97,10 @@ TEST(Uncertainty, FlagsABranchWithNoMoreSpeedsThanParameters) {
   Measurements few = testing::Branch(data, -1.0);
   for (double v : {0.05, 0.3, 1.0, 4.0}) {
     few.speed.push_back(v);
-    few.torque.push_back(StribeckTorque(StribeckParameters::PaperTable2().data(), v));
+    few.torque.push_back(testing::BaseTorque(StribeckParameters::PaperTable2().data(), v));
   }
-  const StribeckBounds bounds = DefaultStribeckBounds(few);
-  const FitUncertainty u = EstimateUncertainty(few, FitExactly(few, bounds).params, bounds);
+  const ParameterBounds bounds = BoundsOf(few);
+  const FitUncertainty u = Estimate(few, FitExactly(few, bounds).params, bounds);
   for (int i = 0; i < 4; ++i) {
     EXPECT_FALSE(u.parameters[i].well_identified);
     EXPECT_NE(u.parameters[i].reason.find("only 4 distinct speeds"), std::string::npos)
@@ -97,17 +110,17 @@ TEST(Uncertainty, FlagsABranchWithNoMoreSpeedsThanParameters) {
 
 TEST(Uncertainty, FlagsAParameterOnABoundAndABranchWithoutData) {
   const Measurements data = testing::Branch(Sweep("log:0.02:5:50", 3), 1.0);
-  StribeckBounds bounds = DefaultStribeckBounds(data);
-  bounds.Apply("sigma_pos=0:0.9");  // the truth is 0.946
+  const ParameterBounds bounds = BoundsOf(data, {"sigma_pos=0:0.9"});  // the truth is 0.946
   const Fit fit = FitExactly(data, bounds);
-  const FitUncertainty u = EstimateUncertainty(data, fit.params, bounds);
+  const FitUncertainty u = Estimate(data, fit.params, bounds);
   const ParameterUncertainty& sigma = u.parameters[StribeckParameters::kSigmaPos];
   EXPECT_FALSE(sigma.well_identified);
   EXPECT_NE(sigma.reason.find("on its upper bound 0.9"), std::string::npos) << sigma.reason;
   EXPECT_EQ(u.degrees_of_freedom, 50 - 3);
   // The others' standard errors are conditional on sigma_pos held at its bound:
   // s^2 (J_f^T J_f)^-1 over the three free columns, computed here with Eigen.
-  const Eigen::MatrixXd jacobian = StribeckDerivatives(data).ResidualJacobian(fit.params.data());
+  const Eigen::MatrixXd jacobian = ModelDerivatives(FrictionModel(), PrepareModelData(data, FrictionModel()))
+                                       .ResidualJacobian(fit.params.data());
   Eigen::MatrixXd free(jacobian.rows(), 3);
   free << jacobian.col(0), jacobian.col(1), jacobian.col(2);
   const Eigen::MatrixXd covariance =
@@ -126,14 +139,33 @@ TEST(Uncertainty, NamesTheParametersOfARankDeficientBranch) {
   // A Stribeck speed at the bottom of its box puts the dip below every measured speed:
   // exp(-(v/vs)^2) vanishes at all rows, so Fs and vs have no effect on the fit.
   const Measurements data = Sweep("log:0.02:5:50", 4);
-  const StribeckBounds bounds = DefaultStribeckBounds(data);
-  StribeckParameters params = FitExactly(data, bounds).params;
+  const ParameterBounds bounds = BoundsOf(data);
+  std::vector<double> params = FitExactly(data, bounds).params;
   params[StribeckParameters::kVsPos] = 0.5 * bounds.lower[StribeckParameters::kVsPos] +
                                        0.5 * 0.003;
-  const FitUncertainty u = EstimateUncertainty(data, params, bounds);
+  const FitUncertainty u = Estimate(data, params, bounds);
   const std::string& reason = u.parameters[StribeckParameters::kFcPos].reason;
   EXPECT_NE(reason.find("rank deficient"), std::string::npos) << reason;
   EXPECT_NE(reason.find("Fs_pos"), std::string::npos) << reason;
+}
+
+TEST(Uncertainty, FlagsATemperatureCoefficientOnDataAtOneTemperatureInWords) {
+  Measurements data = Sweep("log:0.02:5:50", 5);
+  data.signals["temperature"].assign(data.size(), 30.0);
+  FrictionModel model(ParseEffectList("temperature"));
+  model.AdaptTo(ScaleOf(data));
+  const ModelData prepared = PrepareModelData(data, model);
+  const ParameterBounds bounds = DefaultBounds(model, ScaleOf(data));
+  std::vector<double> params = testing::Table2Vector();
+  params.insert(params.end(), {0.0, 0.0});
+  const FitUncertainty u = EstimateUncertainty(model, prepared, params, bounds);
+  for (int i : {8, 9}) {
+    EXPECT_FALSE(u.parameters[i].well_identified);
+    EXPECT_NE(u.parameters[i].reason.find("a single temperature (30)"), std::string::npos)
+        << u.parameters[i].reason;
+  }
+  // The base parameters are still estimated, the coefficients held at zero.
+  EXPECT_TRUE(u.parameters[0].well_identified) << u.parameters[0].reason;
 }
 
 }  // namespace

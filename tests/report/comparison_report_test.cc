@@ -11,8 +11,11 @@ MethodComparison TwoFits() {
                                      std::pair<const char*, double>{"separable", 0.01}}) {
     Fit fit;
     fit.method = method;
-    fit.params = StribeckParameters::PaperTable2();
-    fit.identified.fill(true);
+    const StribeckParameters p = StribeckParameters::PaperTable2();
+    fit.layout = FrictionModel().Layout(DataScale{});
+    fit.params.assign(p.values.begin(), p.values.end());
+    fit.identified.assign(8, true);
+    fit.bounds = fit.layout.DefaultBounds();
     fit.identified[StribeckParameters::kSigmaNeg] = std::string(method) == "ga";
     fit.cost = cost;
     comparison.fits.push_back(fit);

@@ -2,14 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include "frictune/friction/model_json.h"
+
 namespace frictune {
 namespace {
 
-TEST(FitJson, HasTheContractKeysAndNullForUnidentifiedParameters) {
+Fit Table2Fit(const FrictionModel& model = {}) {
   Fit fit;
+  fit.model = model;
+  fit.layout = model.Layout(DataScale{});
+  const StribeckParameters p = StribeckParameters::PaperTable2();
+  fit.params.assign(p.values.begin(), p.values.end());
+  fit.params.resize(fit.layout.size(), 0.25);
+  fit.identified.assign(fit.layout.size(), true);
+  fit.bounds = fit.layout.DefaultBounds();
+  return fit;
+}
+
+TEST(FitJson, HasTheContractKeysAndNullForUnidentifiedParameters) {
+  Fit fit = Table2Fit();
   fit.method = "ga";
-  fit.params = StribeckParameters::PaperTable2();
-  fit.identified.fill(true);
   fit.identified[StribeckParameters::kSigmaNeg] = false;
   fit.cost = 0.5;
   fit.rms = 0.1;
@@ -17,6 +29,8 @@ TEST(FitJson, HasTheContractKeysAndNullForUnidentifiedParameters) {
   fit.seconds = 0.25;
   const nlohmann::json json = FitToJson(fit);
   EXPECT_EQ(json.at("method"), "ga");
+  EXPECT_TRUE(json.at("model").is_array());
+  EXPECT_TRUE(json.at("model").empty());
   EXPECT_DOUBLE_EQ(json.at("params").at("vs_pos").get<double>(), 0.3660);
   EXPECT_TRUE(json.at("params").at("sigma_neg").is_null());
   EXPECT_DOUBLE_EQ(json.at("cost").get<double>(), 0.5);
@@ -27,8 +41,7 @@ TEST(FitJson, HasTheContractKeysAndNullForUnidentifiedParameters) {
 }
 
 TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
-  Fit fit;
-  fit.identified.fill(true);
+  Fit fit = Table2Fit();
   FitStage stage;
   stage.method = "ceres";
   stage.termination = "CONVERGENCE";
@@ -37,6 +50,7 @@ TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
   fit.stages.push_back(stage);
   FitUncertainty uncertainty;
   uncertainty.degrees_of_freedom = 92;
+  uncertainty.parameters.resize(8);
   uncertainty.parameters[0].well_identified = true;
   uncertainty.parameters[0].standard_error = 0.1;
   uncertainty.parameters[0].lower = 6.9;
@@ -51,29 +65,52 @@ TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
   EXPECT_TRUE(parameters.at("Fs_pos").at("ci95").is_null());
   EXPECT_TRUE(parameters.at("Fs_pos").at("standard_error").is_null());
   EXPECT_EQ(parameters.at("Fs_pos").at("reason"), "on its lower bound 0");
-  EXPECT_FALSE(FitToJson(Fit{}).contains("uncertainty"));
+  EXPECT_FALSE(FitToJson(Table2Fit()).contains("uncertainty"));
 }
 
-TEST(FitJson, ParametersRoundTripFromAnIdentifyObjectOrAPlainOne) {
-  Fit fit;
-  fit.params = StribeckParameters::PaperTable2();
-  fit.identified.fill(true);
+TEST(FitJson, ModelAndParametersRoundTripFromAnIdentifyObjectOrAPlainOne) {
+  const FrictionModel model(ParseEffectList("position-ripple:harmonics=3,quadratic-viscous"));
+  const Fit fit = Table2Fit(model);
   const nlohmann::json json = FitToJson(fit);
-  EXPECT_EQ(StribeckParametersFromJson(json, "fit.json").values, fit.params.values);
-  EXPECT_EQ(StribeckParametersFromJson(json.at("params"), "p.json").values, fit.params.values);
+  EXPECT_EQ(json.at("model"), nlohmann::json({"quadratic-viscous", "position-ripple:harmonics=3"}));
+  const ParameterizedModel read = ParameterizedModelFromJson(json, "fit.json");
+  EXPECT_TRUE(read.model == model);
+  EXPECT_EQ(read.params, fit.params);
+  EXPECT_TRUE(read.notes.empty());
+  // A plain object of names: the effects whose parameters it names.
+  const ParameterizedModel plain = ParameterizedModelFromJson(json.at("params"), "p.json");
+  EXPECT_EQ(plain.model.EffectNames(), model.EffectNames());
+  EXPECT_EQ(plain.params, fit.params);
+}
+
+TEST(FitJson, AOneBranchFitReadsBackWithTheFittedBranchMirrored) {
+  Fit fit = Table2Fit();
+  for (int i = 4; i < 8; ++i) fit.identified[i] = false;
+  const ParameterizedModel read = ParameterizedModelFromJson(FitToJson(fit), "one.json");
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(read.params[4 + k], fit.params[k]);
+  ASSERT_EQ(read.notes.size(), 1u);
+  EXPECT_NE(read.notes[0].find("negative branch was not identified"), std::string::npos);
 }
 
 TEST(FitJson, RejectsMissingOrNonNumericParameters) {
-  nlohmann::json params = FitToJson(Fit{}).at("params");  // all null: none identified
+  Fit none = Table2Fit();
+  none.identified.assign(8, false);
   try {
-    StribeckParametersFromJson(params, "p.json");
+    ParameterizedModelFromJson(FitToJson(none).at("params"), "p.json");
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
-    EXPECT_EQ(std::string(error.what()), "p.json: parameter 'Fc_pos' is null, not a finite number");
+    EXPECT_NE(std::string(error.what()).find("neither branch was identified"), std::string::npos)
+        << error.what();
   }
-  params = {{"Fc_pos", 1.0}};
-  EXPECT_THROW(StribeckParametersFromJson(params, "p.json"), std::invalid_argument);
-  EXPECT_THROW(StribeckParametersFromJson(nlohmann::json(3), "p.json"), std::invalid_argument);
+  EXPECT_THROW(ParameterizedModelFromJson(nlohmann::json{{"Fc_pos", 1.0}}, "p.json"),
+               std::invalid_argument);
+  EXPECT_THROW(ParameterizedModelFromJson(nlohmann::json(3), "p.json"), std::invalid_argument);
+  nlohmann::json bad = FitToJson(Table2Fit());
+  bad["params"]["vs_pos"] = "fast";
+  EXPECT_THROW(ParameterizedModelFromJson(bad, "p.json"), std::invalid_argument);
+  bad = FitToJson(Table2Fit());
+  bad["model"] = {"viscous-drag"};
+  EXPECT_THROW(ParameterizedModelFromJson(bad, "p.json"), std::invalid_argument);
 }
 
 }  // namespace

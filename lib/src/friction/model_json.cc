@@ -54,7 +54,14 @@ ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
       effect.kind = info.kind;
       const FrictionModel probe({effect});
       const std::string first = probe.ParameterNames()[StribeckParameters::kSize];
-      if (params.contains(first)) effects.push_back(effect);
+      if (!params.contains(first)) continue;
+      // The ripple's harmonics are as many as its highest amplitude named.
+      if (effect.kind == EffectKind::kPositionRipple) effect.harmonics = 1;
+      while (effect.kind == EffectKind::kPositionRipple && effect.harmonics < 8 &&
+             params.contains("ripple_a" + std::to_string(effect.harmonics + 1))) {
+        ++effect.harmonics;
+      }
+      effects.push_back(effect);
     }
     result.model = FrictionModel(effects);
   }

@@ -32,7 +32,7 @@ nlohmann::json StagesToJson(const std::vector<FitStage>& stages) {
 nlohmann::json UncertaintyToJson(const FitUncertainty& uncertainty, const ParameterLayout& layout) {
   nlohmann::json parameters = nlohmann::json::object();
   for (int i = 0; i < layout.size(); ++i) {
-    const ParameterUncertainty& u = uncertainty.parameters[i];
+    const ParameterUncertainty& u = uncertainty.parameters.at(i);
     nlohmann::json entry = {{"well_identified", u.well_identified},
                             {"standard_error", Number(u.standard_error)}};
     if (u.well_identified) {
@@ -59,7 +59,7 @@ nlohmann::json FitToJson(const Fit& fit) {
     const std::string& name = fit.layout[i].name;
     params[name] = fit.identified[i] ? nlohmann::json(fit.params[i]) : nlohmann::json(nullptr);
     units[name] = fit.layout[i].unit;
-    bounds[name] = {fit.bounds.lower[i], fit.bounds.upper[i]};
+    bounds[name] = {fit.bounds.lower.at(i), fit.bounds.upper.at(i)};
   }
   nlohmann::json json = {
       {"method", fit.method},      {"model", ModelToJson(fit.model)},

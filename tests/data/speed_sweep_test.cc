@@ -1,4 +1,4 @@
-#include "frictune/data/synthetic.h"
+#include "frictune/data/speed_sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -28,28 +28,6 @@ TEST(SpeedSweep, RejectsBadSpecifications) {
   EXPECT_THROW(ParseSpeedSweep("lin:1:2:2.5"), std::invalid_argument);
   EXPECT_THROW(ParseSpeedSweep("1,0,2"), std::invalid_argument);
   EXPECT_THROW(ParseSpeedSweep("1,x"), std::invalid_argument);
-}
-
-TEST(GenerateSweep, NoiseFreeIsTheModelAndNoiseHasTheRequestedSpread) {
-  const StribeckParameters p = StribeckParameters::PaperTable2();
-  const std::vector<double> speeds = ParseSpeedSweep("log:0.02:5:2000");
-  const Measurements exact = GenerateStribeckSweep(p, speeds, 0.0, 1);
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    EXPECT_EQ(exact.torque[i], StribeckTorque(p.data(), speeds[i]));
-  }
-  const Measurements noisy = GenerateStribeckSweep(p, speeds, 0.05, 9);
-  double sum = 0.0, sum_sq = 0.0;
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    const double e = noisy.torque[i] - exact.torque[i];
-    sum += e;
-    sum_sq += e * e;
-  }
-  const double n = static_cast<double>(speeds.size());
-  // 4000 draws: the sample sd is within about 3 standard errors (0.05/sqrt(2n)) of 0.05.
-  EXPECT_NEAR(std::sqrt(sum_sq / n), 0.05, 3 * 0.05 / std::sqrt(2 * n));
-  EXPECT_NEAR(sum / n, 0.0, 4 * 0.05 / std::sqrt(n));
-  EXPECT_EQ(GenerateStribeckSweep(p, speeds, 0.05, 9).torque, noisy.torque);
-  EXPECT_THROW(GenerateStribeckSweep(p, speeds, -1.0, 9), std::invalid_argument);
 }
 
 }  // namespace

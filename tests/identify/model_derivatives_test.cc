@@ -1,4 +1,4 @@
-#include "frictune/identify/stribeck_derivatives.h"
+#include "frictune/identify/model_derivatives.h"
 
 #include <gtest/gtest.h>
 
@@ -15,40 +15,42 @@ namespace {
 // objective, at random points of the search box. The step h = 1e-6 relative gives a
 // truncation error O(h^2) and a rounding error O(eps / h), both near 1e-10 relative to the
 // derivative scale, so 1e-6 of that scale is a safe, still sharp, tolerance.
-class StribeckDerivativesTest : public ::testing::Test {
+class ModelDerivativesTest : public ::testing::Test {
  protected:
-  StribeckDerivativesTest()
-      : data_(testing::Table2Sweep()), bounds_(DefaultStribeckBounds(data_)),
-        objective_(data_), derivatives_(data_) {}
+  ModelDerivativesTest()
+      : measurements_(testing::Table2Sweep()),
+        data_(PrepareModelData(measurements_, model_)),
+        bounds_(DefaultBounds(model_, ScaleOf(measurements_))),
+        objective_(model_, data_),
+        derivatives_(model_, data_) {}
 
-  StribeckParameters RandomPoint(std::mt19937_64* rng) const {
-    StribeckParameters x;
-    for (int i = 0; i < StribeckParameters::kSize; ++i) {
-      // Log-uniform speeds cover the decades of the box; the rest uniform.
-      const bool speed = i == StribeckParameters::kVsPos || i == StribeckParameters::kVsNeg;
-      const double lo = speed ? std::log(bounds_.lower[i]) : bounds_.lower[i];
-      const double hi = speed ? std::log(bounds_.upper[i]) : bounds_.upper[i];
-      const double u = std::uniform_real_distribution<double>(lo, hi)(*rng);
-      x[i] = speed ? std::exp(u) : u;
-    }
+  std::vector<double> RandomPoint(std::mt19937_64* rng) const {
+    const ParameterLayout layout = model_.Layout(DataScale{});
+    const std::vector<double> lo = layout.ToSearch(bounds_.lower), hi = layout.ToSearch(bounds_.upper);
+    std::vector<double> z(lo.size()), x(lo.size());
+    // Log-uniform speeds cover the decades of the box; the rest uniform.
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(*rng);
+    layout.FromSearch(z.data(), x.data());
     return x;
   }
 
   static double Step(double value) { return 1e-6 * std::max(std::abs(value), 1e-3); }
 
-  Measurements data_;
-  StribeckBounds bounds_;
-  StribeckObjective objective_;
-  StribeckDerivatives derivatives_;
+  FrictionModel model_;
+  Measurements measurements_;
+  ModelData data_;
+  ParameterBounds bounds_;
+  ModelObjective objective_;
+  ModelDerivatives derivatives_;
 };
 
-TEST_F(StribeckDerivativesTest, ResidualJacobianEqualsCentralDifferencesAtRandomPoints) {
+TEST_F(ModelDerivativesTest, ResidualJacobianEqualsCentralDifferencesAtRandomPoints) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 20; ++trial) {
-    const StribeckParameters x = RandomPoint(&rng);
+    const std::vector<double> x = RandomPoint(&rng);
     const Eigen::MatrixXd jacobian = derivatives_.ResidualJacobian(x.data());
-    for (int j = 0; j < StribeckParameters::kSize; ++j) {
-      StribeckParameters plus = x, minus = x;
+    for (int j = 0; j < model_.ParameterCount(); ++j) {
+      std::vector<double> plus = x, minus = x;
       const double h = Step(x[j]);
       plus[j] += h;
       minus[j] -= h;
@@ -56,20 +58,20 @@ TEST_F(StribeckDerivativesTest, ResidualJacobianEqualsCentralDifferencesAtRandom
           (objective_.Residuals(plus.data()) - objective_.Residuals(minus.data())) / (2.0 * h);
       const double scale = std::max(1.0, difference.cwiseAbs().maxCoeff());
       EXPECT_LT((jacobian.col(j) - difference).cwiseAbs().maxCoeff(), 1e-6 * scale)
-          << "trial " << trial << ", d e / d " << StribeckParameters::Names()[j];
+          << "trial " << trial << ", d e / d " << model_.ParameterNames()[j];
     }
   }
 }
 
-TEST_F(StribeckDerivativesTest, CostGradientEqualsCentralDifferencesAtRandomPoints) {
+TEST_F(ModelDerivativesTest, CostGradientEqualsCentralDifferencesAtRandomPoints) {
   std::mt19937_64 rng(12);
   for (int trial = 0; trial < 20; ++trial) {
-    const StribeckParameters x = RandomPoint(&rng);
-    double gradient[StribeckParameters::kSize];
-    const double cost = derivatives_.CostAndGradient(x.data(), gradient);
+    const std::vector<double> x = RandomPoint(&rng);
+    std::vector<double> gradient(x.size());
+    const double cost = derivatives_.CostAndGradient(x.data(), gradient.data());
     EXPECT_NEAR(cost, objective_.Cost(x.data()), 1e-12 * cost);
-    for (int j = 0; j < StribeckParameters::kSize; ++j) {
-      StribeckParameters plus = x, minus = x;
+    for (int j = 0; j < model_.ParameterCount(); ++j) {
+      std::vector<double> plus = x, minus = x;
       const double h = Step(x[j]);
       plus[j] += h;
       minus[j] -= h;
@@ -78,7 +80,7 @@ TEST_F(StribeckDerivativesTest, CostGradientEqualsCentralDifferencesAtRandomPoin
       // about eps J_e / h, dominates the difference quotient and widens the tolerance.
       const double rounding = 100.0 * std::numeric_limits<double>::epsilon() * cost / h;
       EXPECT_NEAR(gradient[j], difference, 1e-6 * std::max(1.0, std::abs(difference)) + rounding)
-          << "trial " << trial << ", d J_e / d " << StribeckParameters::Names()[j];
+          << "trial " << trial << ", d J_e / d " << model_.ParameterNames()[j];
     }
   }
 }
