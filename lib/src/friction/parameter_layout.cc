@@ -29,7 +29,11 @@ bool ParameterBounds::Contains(const std::vector<double>& params) const {
   return true;
 }
 
-ParameterLayout::ParameterLayout(std::vector<ParameterSpec> specs) : specs_(std::move(specs)) {}
+ParameterLayout::ParameterLayout(std::vector<ParameterSpec> specs) : specs_(std::move(specs)) {
+  for (int i = 0; i < size(); ++i) {
+    if (specs_[i].scale == SearchScale::kLog) log_scaled_.push_back(i);
+  }
+}
 
 std::vector<std::string> ParameterLayout::Names() const {
   std::vector<std::string> names;
@@ -126,9 +130,8 @@ std::vector<double> ParameterLayout::ToSearch(const std::vector<double>& params)
 }
 
 void ParameterLayout::FromSearch(const double* z, double* params) const {
-  for (int i = 0; i < size(); ++i) {
-    params[i] = specs_[i].scale == SearchScale::kLog ? std::exp(z[i]) : z[i];
-  }
+  std::copy(z, z + specs_.size(), params);
+  for (int i : log_scaled_) params[i] = std::exp(z[i]);
 }
 
 bool ParameterLayout::HasShared() const {

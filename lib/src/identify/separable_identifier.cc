@@ -10,12 +10,17 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <ceres/jet.h>
 #include <boost/math/tools/minima.hpp>
 
 #include "frictune/identify/bounded_least_squares.h"
 
 namespace frictune {
 namespace {
+
+// Linear parameters differentiated per pass over the rows.
+constexpr int kChunk = 4;
+using Jet = ceres::Jet<double, kChunk>;
 
 // One variable-projection problem: rows, the model's parameters split into the
 // non-linear ones searched and the linear ones solved, and the box.
@@ -38,19 +43,21 @@ struct Projection {
     }
     const int m = static_cast<int>(linear.size());
     const auto n = static_cast<Eigen::Index>(rows.size());
-    // The torque is linear in the linear parameters: column j is the torque with the
-    // j-th one at 1 less the torque with all at 0.
+    // The torque is linear in the linear parameters, so with them at 0 its value is the
+    // offset and its derivatives (jets seeded on kChunk linear parameters at a time) are
+    // the columns of the design matrix, exactly.
     Eigen::MatrixXd A(n, m);
     Eigen::VectorXd b(n);
-    for (int j = 0; j < m; ++j) point[linear[j]] = 0.0;
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const FrictionSample& sample = data->samples[rows[r]];
-      const double offset = model->Torque(point.data(), sample);
-      b[r] = data->torque[rows[r]] - offset;
+    std::vector<Jet> jets(point.size());
+    for (std::size_t i = 0; i < point.size(); ++i) jets[i] = Jet(point[i]);
+    for (int first = 0; first < std::max(m, 1); first += kChunk) {
       for (int j = 0; j < m; ++j) {
-        point[linear[j]] = 1.0;
-        A(r, j) = model->Torque(point.data(), sample) - offset;
-        point[linear[j]] = 0.0;
+        jets[linear[j]] = j >= first && j < first + kChunk ? Jet(0.0, j - first) : Jet(0.0);
+      }
+      for (Eigen::Index r = 0; r < n; ++r) {
+        const Jet torque = model->Torque(jets.data(), data->samples[rows[r]]);
+        if (first == 0) b[r] = data->torque[rows[r]] - torque.a;
+        for (int j = first; j < std::min(m, first + kChunk); ++j) A(r, j) = torque.v[j - first];
       }
     }
     const Eigen::MatrixXd G = A.transpose() * A;

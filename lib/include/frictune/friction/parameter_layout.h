@@ -82,6 +82,7 @@ class ParameterLayout {
 
  private:
   std::vector<ParameterSpec> specs_;
+  std::vector<int> log_scaled_;  // indices on a log scale, for FromSearch in the hot path
 };
 
 }  // namespace frictune
