@@ -10,6 +10,25 @@ namespace frictune::cli {
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   PipelineOptions& p = settings->pipeline;
   command.add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
+  const std::string ga = "GA (ga)";
+  // Defined before every other GA setting: CLI11 applies options in the order they are
+  // defined, so any of them given beside --preset overrides it.
+  command
+      .add_option_function<std::string>(
+          "--preset",
+          [settings](const std::string& preset) {
+            const bool paper = preset == "paper";
+            PipelineOptions& options = settings->pipeline;
+            options.ga = paper ? GeneticAlgorithm::Paper() : GeneticAlgorithm::Options{};
+            options.ga_speeds = paper ? GeneticIdentifier::StribeckSpeedGenes::kLinear
+                                      : GeneticIdentifier::StribeckSpeedGenes::kLogarithmic;
+          },
+          "GA settings: frictune (default: 4 islands, ln vs genes, mutation steps\n"
+          "over eight decades) or paper (section 3.3 exactly: one population, linear\n"
+          "genes, uniform mutation steps over the range); other GA options override it")
+      ->check(CLI::IsMember({"frictune", "paper"}))
+      ->default_str("frictune")
+      ->group(ga);
   command.add_option("--seed", p.ga.seed, "Random seed (GA and stochastic NLopt algorithms)")
       ->capture_default_str();
   command.add_option("--bound", settings->bounds,
@@ -20,7 +39,6 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
-  const std::string ga = "GA (ga)";
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str()
@@ -61,7 +79,7 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(ga);
   command.add_option("--threads", p.ga.threads,
-                     "Threads for fitness evaluation (0 = all cores); never changes the result")
+                     "Threads, one island each at most (0 = all cores); never changes the result")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->group(ga);

@@ -1,5 +1,6 @@
-// The paper's genetic-algorithm identifier on the 100-sample Table 2 sweep, beside the
-// floor of the same number of bare cost evaluations and pagmo2's sga on the same problem.
+// The genetic-algorithm identifier on the 100-sample Table 2 sweep, on 1 and 2 threads
+// and the default, beside the floor of the same number of bare cost evaluations and
+// pagmo2's sga on the same problem.
 //
 //   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
 //
@@ -62,55 +63,74 @@ void BM_StribeckCost(benchmark::State& state) {
 }
 BENCHMARK(BM_StribeckCost);
 
-// The floor: the same 3,000,000 cost evaluations as the paper's GA, in a bare loop.
-void BM_CostFloor(benchmark::State& state) {
-  const StribeckObjective objective(Table2Sweep());
-  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
-  for (auto _ : state) {
-    double sum = 0.0;
-    for (int t = 0; t < kGenerations; ++t) {
-      for (const auto& p : points) sum += objective.Cost(p.data());
-    }
-    benchmark::DoNotOptimize(sum);
-  }
-}
-BENCHMARK(BM_CostFloor)->Unit(benchmark::kMillisecond)->Iterations(3);
+// The two GAs: frictune's default (four islands, ln vs genes, decade mutation steps) and
+// the paper's section 3.3 exactly (--preset paper: one population, linear genes, uniform
+// steps). Both M = 300, T = 10,000.
+enum Variant : int { kFrictune = 0, kPaper = 1 };
 
-Fit RunGa(int generations, int threads, std::uint64_t seed) {
-  GeneticAlgorithm::Options options;
-  options.population = kPopulation;
-  options.generations = generations;
+Fit RunGa(Variant variant, int threads, std::uint64_t seed) {
+  GeneticAlgorithm::Options options =
+      variant == kPaper ? GeneticAlgorithm::Paper() : GeneticAlgorithm::Options{};
   options.threads = threads;
   options.seed = seed;
   IdentifyProblem problem;
   problem.data = &Table2Sweep();
   problem.bounds = DefaultStribeckBounds(Table2Sweep());
-  return GeneticIdentifier(options).Identify(problem);
+  const auto speeds = variant == kPaper ? GeneticIdentifier::StribeckSpeedGenes::kLinear
+                                        : GeneticIdentifier::StribeckSpeedGenes::kLogarithmic;
+  return GeneticIdentifier(options, speeds).Identify(problem);
 }
 
-// One generation at M = 300, measured over 100; items_per_second: generations per second.
-void BM_GaGeneration(benchmark::State& state) {
-  constexpr int kMeasured = 100;
-  for (auto _ : state) benchmark::DoNotOptimize(RunGa(kMeasured, 1, 1).cost);
-  state.SetItemsProcessed(state.iterations() * kMeasured);
-}
-BENCHMARK(BM_GaGeneration)->Unit(benchmark::kMillisecond);
+constexpr int kSeeds = 10;  // seeds 1-10, one per iteration
 
-// The full paper GA, M = 300, T = 10,000, on 1 and 2 threads; one seed per iteration.
-void BM_PaperGa(benchmark::State& state) {
+// The floor: as many bare J_e evaluations as the GA makes over seeds 1-10 (its
+// `evaluations`, a branch term counting one half), divided by 10: the time of one run
+// if the GA cost nothing but its evaluations.
+void BM_CostFloor(benchmark::State& state) {
+  const Variant variant = static_cast<Variant>(state.range(0));
+  static std::int64_t counts[2] = {0, 0};
+  if (counts[variant] == 0) {
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      counts[variant] += RunGa(variant, 1, seed).evaluations;
+    }
+  }
+  const std::int64_t evaluations = counts[variant] / kSeeds;
+  const StribeckObjective objective(Table2Sweep());
+  const std::vector<StribeckParameters> points = RandomPoints(kPopulation);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (std::int64_t i = 0; i < evaluations; ++i) {
+      sum += objective.Cost(points[i % kPopulation].data());
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_CostFloor)->ArgName("paper")->Arg(kFrictune)->Arg(kPaper)
+    ->Unit(benchmark::kMillisecond)->Iterations(kSeeds);
+
+// The full GA on `threads` threads (0 = the default); one seed per iteration, so every
+// thread count runs the same ten searches.
+void BM_Ga(benchmark::State& state) {
+  const Variant variant = static_cast<Variant>(state.range(0));
   std::uint64_t seed = 1;
   double global = 0.0;
   double cost = 0.0;
+  double evaluations = 0.0;
   for (auto _ : state) {
-    const Fit fit = RunGa(kGenerations, static_cast<int>(state.range(0)), seed++);
+    const Fit fit = RunGa(variant, static_cast<int>(state.range(1)), seed++);
     cost = fit.cost;
+    evaluations += static_cast<double>(fit.evaluations);
     global += fit.cost < kGlobalBasin;
   }
+  const double runs = static_cast<double>(state.iterations());
   state.counters["J_e_last"] = cost;
-  state.counters["global_share"] = global / static_cast<double>(state.iterations());
+  state.counters["global_share"] = global / runs;
+  state.counters["evaluations"] = evaluations / runs;
 }
-BENCHMARK(BM_PaperGa)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
-    ->Iterations(10);
+BENCHMARK(BM_Ga)->ArgNames({"paper", "threads"})
+    ->Args({kFrictune, 1})->Args({kFrictune, 2})->Args({kFrictune, 0})->Args({kPaper, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(kSeeds);
 
 #ifdef FRICTUNE_HAVE_PAGMO
 std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {

@@ -6,35 +6,68 @@
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/synthetic.h"
-#include "frictune/identify/objective.h"
+#include "frictune/identify/separable_identifier.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
-Fit IdentifyWithGa(const Measurements& data, std::uint64_t seed) {
-  GeneticAlgorithm::Options options;  // the paper's M = 300, T = 10000
+Fit IdentifyWithGa(const Measurements& data, std::uint64_t seed,
+                   GeneticAlgorithm::Options options = {},
+                   GeneticIdentifier::StribeckSpeedGenes speeds =
+                       GeneticIdentifier::StribeckSpeedGenes::kLogarithmic) {
   options.seed = seed;
   IdentifyProblem problem;
   problem.data = &data;
   problem.bounds = DefaultStribeckBounds(data);
-  return GeneticIdentifier(options).Identify(problem);
+  return GeneticIdentifier(options, speeds).Identify(problem);
 }
 
-// Table 2 has a deceptive local minimum (J_e = 0.80 at Fc_pos = 0, vs_pos = 3.7) beside
-// the global one (J_e = 0.01819); the truth itself costs 0.020945 on this noisy sweep.
+// How many of seeds 1-10 end within 1e-6 (relative) of the optimum, which the separable
+// solver finds exactly, and how many in its basin (within 1 %). Table 2 has a deceptive
+// local minimum (J_e = 0.80 at Fc_pos = 0, vs_pos = 3.7) beside the global one
+// (J_e = 0.01819).
+struct Table2Successes {
+  int optimum = 0;
+  int basin = 0;
+};
+Table2Successes CountTable2Successes(const GeneticAlgorithm::Options& options,
+                                     GeneticIdentifier::StribeckSpeedGenes speeds) {
+  const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
+  IdentifyProblem problem;
+  problem.data = &data;
+  problem.bounds = DefaultStribeckBounds(data);
+  const double optimum = SeparableIdentifier({}).Identify(problem).cost;
+  Table2Successes successes;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Fit fit = IdentifyWithGa(data, seed, options, speeds);
+    EXPECT_LE(fit.evaluations, 3000000);  // M T at most: unchanged children are not re-evaluated
+    EXPECT_GE(fit.cost, optimum * (1.0 - 1e-9));
+    successes.optimum += fit.cost <= optimum * (1.0 + 1e-6);
+    successes.basin += fit.cost <= optimum * 1.01;
+  }
+  return successes;
+}
+
 TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
   if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
-  const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
-  const double truth_cost =
-      StribeckObjective(data).Cost(StribeckParameters::PaperTable2().data());
-  int successes = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Fit fit = IdentifyWithGa(data, seed);
-    EXPECT_LE(fit.evaluations, 3000000);  // M T at most: unchanged children are not re-evaluated
-    if (fit.cost <= 1.01 * truth_cost) ++successes;
-  }
-  EXPECT_GE(successes, 9);
+  const Table2Successes successes =
+      CountTable2Successes({}, GeneticIdentifier::StribeckSpeedGenes::kLogarithmic);
+  EXPECT_GE(successes.optimum, 9);
+}
+
+// The paper's GA as section 3.3 gives it (one population, linear genes, uniform mutation
+// steps) is measured, not passed: over seeds 1-10 it ends within 1 % of the optimum in
+// none of 10 runs (all in the deceptive local minimum; docs/method.md has 50 seeds). The
+// checks below are those figures, so a change in its operators shows here.
+TEST(GeneticIdentifier, ThePapersGaReachesTheTable2BasinLessOften) {
+  if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";
+  const Table2Successes successes = CountTable2Successes(
+      GeneticAlgorithm::Paper(), GeneticIdentifier::StribeckSpeedGenes::kLinear);
+  RecordProperty("table2_basin_of_10", successes.basin);
+  RecordProperty("table2_optimum_of_10", successes.optimum);
+  EXPECT_EQ(successes.basin, 0);
+  EXPECT_EQ(successes.optimum, 0);
 }
 
 TEST(GeneticIdentifier, RecoversEveryParameterWithinTwoPercentWithoutNoise) {

@@ -54,7 +54,6 @@ TEST(StribeckObjective, TheTable2OptimumAndTruthHaveTheirPublishedCosts) {
   const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
   const StribeckObjective objective(data);
   EXPECT_NEAR(objective.Cost(StribeckParameters::PaperTable2().data()), 0.020945, 5e-7);
-  EXPECT_DOUBLE_EQ(Fitness(0.25), 4.0);
 }
 
 TEST(StribeckObjective, ResidualsAreInMeasurementOrder) {

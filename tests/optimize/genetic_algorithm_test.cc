@@ -125,6 +125,7 @@ TEST(GeneticAlgorithm, StaysInsideTheBox) {
 
 TEST(GeneticAlgorithm, SameSeedSameResultWhateverTheThreadCount) {
   GeneticAlgorithm::Options options = SmallRun();
+  options.migration_interval = 50;  // islands meet eight times
   options.threads = 1;
   const MinimizeResult one = GeneticAlgorithm(options).Minimize(ShiftedSphere());
   options.threads = 2;
@@ -135,8 +136,40 @@ TEST(GeneticAlgorithm, SameSeedSameResultWhateverTheThreadCount) {
   EXPECT_EQ(one.x, seven.x);
   EXPECT_EQ(one.best_cost_history, two.best_cost_history);
   EXPECT_EQ(one.best_cost_history, seven.best_cost_history);
+  EXPECT_EQ(one.evaluations, seven.evaluations);
   options.seed = 43;
   EXPECT_NE(GeneticAlgorithm(options).Minimize(ShiftedSphere()).x, one.x);
+}
+
+TEST(GeneticAlgorithm, IslandsRunApartBetweenMigrations) {
+  // Each island searches on its own stream until the first migration, so two runs that
+  // differ only in when the islands meet agree until then, and not after.
+  GeneticAlgorithm::Options options = SmallRun();
+  options.migration_interval = options.generations;
+  options.islands = 3;
+  options.threads = 3;
+  const MinimizeResult together = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  options.migration_interval = 100;  // now the islands exchange their best
+  const MinimizeResult migrating = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  EXPECT_NE(together.x, migrating.x);
+  // Before the first migration both runs are the same search.
+  for (int t = 0; t < 100; ++t) {
+    EXPECT_EQ(together.best_cost_history[t], migrating.best_cost_history[t]) << t;
+  }
+}
+
+TEST(GeneticAlgorithm, StopsMidwayBetweenMigrationsWithTheBestSoFar) {
+  // The islands run on to the next migration before the stop is seen; the result must
+  // still be the best point of the generation the run stopped at, not a later one.
+  GeneticAlgorithm::Options options = SmallRun();
+  options.migration_interval = 1000;
+  options.stall_generations = 30;
+  options.stall_tolerance = 1e-3;
+  const MinimizeResult result = GeneticAlgorithm(options).Minimize(ShiftedSphere());
+  ASSERT_LT(result.iterations, 400);
+  EXPECT_EQ(result.best_cost_history.size(), static_cast<std::size_t>(result.iterations));
+  EXPECT_EQ(result.cost, result.best_cost_history.back());
+  EXPECT_EQ(ShiftedSphere().cost(result.x.data()), result.cost);
 }
 
 TEST(GeneticAlgorithm, TreatsNonFiniteCostsAsWorst) {

@@ -49,7 +49,12 @@ StribeckObjective::StribeckObjective(const Measurements& data)
 }
 
 double StribeckObjective::Cost(const double* x) const {
-  return positive_.Cost(x, 1.0 / (x[2] * x[2])) + negative_.Cost(x + 4, 1.0 / (x[6] * x[6]));
+  return BranchCost(0, x) + BranchCost(1, x);
+}
+
+double StribeckObjective::BranchCost(int branch, const double* x) const {
+  const double* p = x + 4 * branch;
+  return (branch == 0 ? positive_ : negative_).Cost(p, 1.0 / (p[2] * p[2]));
 }
 
 double StribeckObjective::CostWithLogStribeckSpeeds(const double* z) const {

@@ -7,7 +7,7 @@ namespace frictune {
 namespace {
 
 std::unique_ptr<Identifier> MakeStage(const std::string& stage, const PipelineOptions& options) {
-  if (stage == "ga") return std::make_unique<GeneticIdentifier>(options.ga);
+  if (stage == "ga") return std::make_unique<GeneticIdentifier>(options.ga, options.ga_speeds);
   if (stage == "separable") return std::make_unique<SeparableIdentifier>(options.separable);
   if (stage == "ceres") return std::make_unique<CeresIdentifier>(options.ceres);
   const std::string nlopt_prefix = "nlopt:";

@@ -1,1 +1,2 @@
-target_sources(frictune PRIVATE box_problem.cc genetic_algorithm.cc)
+target_sources(frictune PRIVATE box_problem.cc genetic_algorithm.cc genetic_operators.cc
+                                worker_team.cc)

@@ -13,7 +13,7 @@ namespace frictune {
 // Stribeck model over one set of measurements.
 //   e_I = torque_measured - T_f(x, speed)          eq. (28), [N*m]
 //   J_e = 1/2 sum e_I^2                            eq. (29), [N^2*m^2]
-//   f   = 1 / J_e                                  eq. (30)
+//   f   = 1 / J_e                                  eq. (30), the GA's fitness
 // Cost() is the hot path of every identifier: the two branches are held apart as
 // contiguous arrays so the exponential vectorises.
 class StribeckObjective {
@@ -22,6 +22,9 @@ class StribeckObjective {
 
   // J_e of eq. (29) at parameters x (eight values, eq. (27) order).
   double Cost(const double* x) const;
+  // Its term for one branch (0 positive, 1 negative), from that branch's four values of
+  // x; Cost(x) is the sum of the two, positive first.
+  double BranchCost(int branch, const double* x) const;
   // The same J_e with z[2] = ln vs_pos and z[6] = ln vs_neg, the coordinates in which
   // the GA searches the Stribeck speeds (they span decades).
   double CostWithLogStribeckSpeeds(const double* z) const;
@@ -52,8 +55,5 @@ class StribeckObjective {
   std::vector<double> speed_, torque_;  // all rows, in measurement order
   Branch positive_, negative_;
 };
-
-// Fitness of eq. (30).
-inline double Fitness(double cost) { return 1.0 / cost; }
 
 }  // namespace frictune

@@ -14,6 +14,8 @@ namespace frictune {
 // The settings of every method a pipeline may contain.
 struct PipelineOptions {
   GeneticAlgorithm::Options ga;
+  GeneticIdentifier::StribeckSpeedGenes ga_speeds =
+      GeneticIdentifier::StribeckSpeedGenes::kLogarithmic;
   CeresIdentifier::Options ceres;
   NloptIdentifier::Options nlopt;
   SeparableIdentifier::Options separable;

@@ -1,0 +1,170 @@
+#include "genetic_operators.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+namespace frictune::internal {
+namespace {
+
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+// Mutation step scales relative to a variable's range: eight decades.
+constexpr double kStepScales[8] = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
+
+}  // namespace
+
+Population::Population(int size, int dimension, int blocks)
+    : size(size),
+      dimension(dimension),
+      blocks(blocks),
+      genes(static_cast<std::size_t>(size) * dimension),
+      terms(static_cast<std::size_t>(size) * blocks, kUnknown),
+      costs(size, std::numeric_limits<double>::infinity()) {}
+
+int Population::Best() const {
+  return static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
+}
+
+int Population::Worst() const {
+  return static_cast<int>(std::max_element(costs.begin(), costs.end()) - costs.begin());
+}
+
+void Population::CopyFrom(const Population& source, int from, int to) {
+  std::copy_n(source.Genes(from), dimension, Genes(to));
+  std::copy_n(source.Terms(from), blocks, Terms(to));
+  costs[to] = source.costs[from];
+}
+
+void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
+                   std::vector<int>* parents) {
+  const int size = static_cast<int>(costs.size());
+  std::vector<double> cumulative(size);
+  bool any_infinite = false;
+  for (double cost : costs) any_infinite |= std::isinf(Fitness(cost));
+  double total = 0.0;
+  for (int i = 0; i < size; ++i) {
+    const double f = Fitness(costs[i]);
+    total += any_infinite ? std::isinf(f) : f;
+    cumulative[i] = total;
+  }
+  if (!(total > 0.0)) {
+    for (int i = 0; i < size; ++i) cumulative[i] = i + 1.0;
+    total = size;
+  }
+  const double spacing = total / count;
+  double pointer = std::uniform_real_distribution<double>(0.0, spacing)(rng);
+  parents->clear();
+  int i = 0;
+  for (int k = 0; k < count; ++k) {
+    while (i < size - 1 && cumulative[i] <= pointer) ++i;
+    parents->push_back(i);
+    pointer += spacing;
+  }
+  std::shuffle(parents->begin(), parents->end(), rng);
+}
+
+void UniformCrossover(double* a, double* b, int dimension, const int* block_of, Rng& rng,
+                      unsigned char* swapped, unsigned char* kept) {
+  std::uint64_t bits = 0;
+  for (int j = 0; j < dimension; ++j, bits >>= 1) {
+    if (j % 64 == 0) bits = rng();
+    // Swap by masked XOR of the bit patterns: the coin is unpredictable, and a branch on
+    // it would stall the pipeline at every other gene.
+    const std::uint64_t mask = 0 - (bits & 1u);
+    std::uint64_t x, y;
+    std::memcpy(&x, &a[j], sizeof x);
+    std::memcpy(&y, &b[j], sizeof y);
+    const std::uint64_t differ = x ^ y;
+    const std::uint64_t difference = differ & mask;
+    x ^= difference;
+    y ^= difference;
+    swapped[block_of[j]] |= difference != 0;
+    kept[block_of[j]] |= (differ & ~mask) != 0;
+    std::memcpy(&a[j], &x, sizeof x);
+    std::memcpy(&b[j], &y, sizeof y);
+  }
+}
+
+void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* population) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int blocks = population->blocks;
+  std::vector<unsigned char> swapped(blocks), kept(blocks);
+  for (int k = 1; k + 1 < population->size; k += 2) {
+    if (unit(rng) >= p_c) continue;
+    std::fill(swapped.begin(), swapped.end(), 0);
+    std::fill(kept.begin(), kept.end(), 0);
+    UniformCrossover(population->Genes(k), population->Genes(k + 1), population->dimension,
+                     block_of, rng, swapped.data(), kept.data());
+    double* terms_a = population->Terms(k);
+    double* terms_b = population->Terms(k + 1);
+    for (int block = 0; block < blocks; ++block) {
+      if (!swapped[block]) continue;  // as in its own parent
+      if (kept[block]) {
+        terms_a[block] = terms_b[block] = kUnknown;  // a mix of both parents
+      } else {
+        std::swap(terms_a[block], terms_b[block]);  // as in the other parent
+      }
+    }
+  }
+}
+
+double MutateGene(double gene, double lower, double upper, double scale, double step) {
+  double value = gene + (upper - lower) * scale * step;
+  if (value < lower) value = 2.0 * lower - value;
+  if (value > upper) value = 2.0 * upper - value;
+  // A step of at most the whole range needs one reflection; the clamp only absorbs
+  // rounding at the bounds.
+  return std::clamp(value, lower, upper);
+}
+
+void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower,
+            const double* upper, const int* block_of, Rng& rng, Population* population) {
+  if (p_m <= 0.0) return;
+  const int d = population->dimension;
+  const std::int64_t genes = static_cast<std::int64_t>(population->size - 1) * d;
+  const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double* first = population->Genes(1);
+  for (std::int64_t g = -1;;) {
+    g += 1 + static_cast<std::int64_t>(std::floor(std::log1p(-unit(rng)) / log_keep));
+    if (g >= genes) break;
+    const int j = static_cast<int>(g % d);
+    population->Terms(1 + static_cast<int>(g / d))[block_of[j]] = kUnknown;
+    // One 64-bit draw gives the decade (top three bits) and the step in [-1, 1) (53 low
+    // bits).
+    const std::uint64_t draw = rng();
+    const double uniform = static_cast<double>(draw & ((1ull << 53) - 1)) * 0x1p-52 - 1.0;
+    const double scale =
+        step == GeneticAlgorithm::MutationStep::kDecades ? kStepScales[draw >> 61] : 1.0;
+    first[g] = MutateGene(first[g], lower[j], upper[j], scale, uniform);
+  }
+}
+
+void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* lower,
+           const double* upper, const int* block_of, Rng& rng, const Population& parents,
+           Population* children) {
+  children->CopyFrom(parents, parents.Best(), 0);
+  std::vector<int> chosen;
+  SelectParents(parents.costs, parents.size - 1, rng, &chosen);
+  for (int k = 0; k + 1 < parents.size; ++k) children->CopyFrom(parents, chosen[k], k + 1);
+  CrossPairs(options.crossover_probability, block_of, rng, children);
+  Mutate(p_m, options.mutation_step, lower, upper, block_of, rng, children);
+}
+
+void Migrate(const std::vector<Population*>& islands) {
+  const int count = static_cast<int>(islands.size());
+  std::vector<Population> migrants;
+  migrants.reserve(count);
+  for (const Population* island : islands) {
+    Population migrant(1, island->dimension, island->blocks);
+    migrant.CopyFrom(*island, island->Best(), 0);
+    migrants.push_back(std::move(migrant));
+  }
+  for (int k = 0; k < count; ++k) {
+    Population& next = *islands[(k + 1) % count];
+    next.CopyFrom(migrants[k], 0, next.Worst());
+  }
+}
+
+}  // namespace frictune::internal

@@ -1,0 +1,101 @@
+#pragma once
+
+// The operators of the genetic algorithm (paper, section 3.3), each a small function of
+// its inputs and a random stream, so that tests can check each one against its
+// definition. GeneticAlgorithm composes them; nothing outside lib/src/optimize uses them.
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "frictune/optimize/genetic_algorithm.h"
+
+namespace frictune::internal {
+
+using Rng = std::mt19937_64;
+
+// Fitness of eq. (30), f = 1 / J. A cost that is not finite, or negative, gets no share
+// of the selection (the elite still keeps the best individual); a zero cost gets an
+// infinite one.
+inline double Fitness(double cost) {
+  return std::isfinite(cost) && cost >= 0.0 ? 1.0 / cost : 0.0;
+}
+
+// p_m(t) = p_m0 - (p_m0 - p_mT) t / T, the adaptive mutation probability of the paper's
+// step 6 (0.1 - 0.099 t / T), for the breeding after generation t of T.
+inline double MutationProbability(const GeneticAlgorithm::Options& options, int t) {
+  return options.mutation_start -
+         (options.mutation_start - options.mutation_end) * t / options.generations;
+}
+
+// One subpopulation: `size` individuals of `dimension` genes, the cost terms of each
+// (`blocks` per individual, NaN until evaluated) and their sum, its cost.
+struct Population {
+  int size = 0;
+  int dimension = 0;
+  int blocks = 1;
+  std::vector<double> genes;  // size x dimension, row by row
+  std::vector<double> terms;  // size x blocks
+  std::vector<double> costs;  // size
+
+  Population() = default;
+  Population(int size, int dimension, int blocks);
+  double* Genes(int i) { return genes.data() + static_cast<std::size_t>(i) * dimension; }
+  const double* Genes(int i) const {
+    return genes.data() + static_cast<std::size_t>(i) * dimension;
+  }
+  double* Terms(int i) { return terms.data() + static_cast<std::size_t>(i) * blocks; }
+  const double* Terms(int i) const {
+    return terms.data() + static_cast<std::size_t>(i) * blocks;
+  }
+  int Best() const;   // index of the lowest cost, the first of equals
+  int Worst() const;  // index of the highest cost, the first of equals
+  // Copies individual `from` of `source` (genes, terms, cost) into slot `to`.
+  void CopyFrom(const Population& source, int from, int to);
+};
+
+// Stochastic universal sampling on the fitness of eq. (30): `count` equally spaced
+// pointers over the cumulative fitness with one random offset, so that individual i is
+// chosen either floor or ceil of count f_i / sum f times. The chosen indices are then
+// shuffled into a random mating order. If no individual has a positive fitness, all get
+// an equal share; if some have an infinite one (zero cost), they share all.
+void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
+                   std::vector<int>* parents);
+
+// Uniform crossover of two individuals of `dimension` genes: each gene swapped with
+// probability 1/2. For each cost term b (block_of[j] is the term of gene j), swapped[b]
+// is set when a gene of b that differs between the mates moved and kept[b] when one
+// stayed, so the caller knows which terms are now a mix of both parents.
+void UniformCrossover(double* a, double* b, int dimension, const int* block_of, Rng& rng,
+                      unsigned char* swapped, unsigned char* kept);
+
+// Crossover of the consecutive pairs (1, 2), (3, 4), ... of `population`, each with
+// probability p_c (slot 0, the elite, is left alone). A term a child now holds whole from
+// one parent keeps that parent's value; a mixed one becomes NaN, to be evaluated.
+void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* population);
+
+// One gene's mutation: a uniform step in (-1, 1) x (upper - lower) x scale, reflected at
+// the bound it crosses.
+double MutateGene(double gene, double lower, double upper, double scale, double step);
+
+// Mutation of every gene of individuals 1 .. size - 1 (not the elite) with probability
+// p_m. kDecades scales a step by 10^-k with k uniform in {0, ..., 7}; kUniform uses the
+// whole range. The genes to mutate are found by geometric skips, one random draw per
+// mutation rather than one per gene; a mutated gene's cost term becomes NaN.
+void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower,
+            const double* upper, const int* block_of, Rng& rng, Population* population);
+
+// The next generation of `parents` into `children` (same shape): the best parent passes
+// unchanged into slot 0 (elitism), the other size - 1 slots are filled by SelectParents,
+// then CrossPairs and Mutate.
+void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* lower,
+           const double* upper, const int* block_of, Rng& rng, const Population& parents,
+           Population* children);
+
+// Migration around a ring: the best individual of each island replaces the worst of the
+// next one (island k to k + 1, the last to the first). The migrants are all chosen before
+// any is placed.
+void Migrate(const std::vector<Population*>& islands);
+
+}  // namespace frictune::internal
