@@ -183,6 +183,24 @@ TEST(GeneticOperators, CrossoverKeepsATermOnlyWhenItsGenesComeWholeFromOneParent
   }
 }
 
+TEST(GeneticOperators, CrossoverTracksMoreThan64Terms) {
+  // One gene per term, 70 terms: the bit sets span two words.
+  const int d = 70;
+  std::vector<int> block_of(d);
+  for (int j = 0; j < d; ++j) block_of[j] = j;
+  const Population before = DistinctPopulation(3, d, d);
+  Population crossed = before;
+  Rng rng(11);
+  CrossPairs(1.0, block_of.data(), rng, &crossed);
+  int swapped_beyond_64 = 0;
+  for (int j = 0; j < d; ++j) {
+    const bool swapped = crossed.Genes(1)[j] == before.Genes(2)[j];
+    EXPECT_EQ(crossed.Terms(1)[j], swapped ? 2.0 : 1.0) << j;
+    swapped_beyond_64 += swapped && j >= 64;
+  }
+  EXPECT_GT(swapped_beyond_64, 0);
+}
+
 TEST(GeneticOperators, MutatedGenesAreReflectedIntoTheBox) {
   EXPECT_DOUBLE_EQ(MutateGene(0.9, 0.0, 1.0, 1.0, 0.3), 0.8);
   EXPECT_DOUBLE_EQ(MutateGene(0.1, 0.0, 1.0, 1.0, -0.5), 0.4);

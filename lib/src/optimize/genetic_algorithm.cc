@@ -97,7 +97,6 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   // Island k holds individuals k M / K .. (k + 1) M / K - 1 of the population, drawn
   // uniformly in the box from its own stream.
   std::vector<Island> islands(island_count);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < island_count; ++k) {
     Island& island = islands[k];
     const int size = (k + 1) * m / island_count - k * m / island_count;
@@ -110,7 +109,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < d; ++j) {
         island.population.Genes(i)[j] =
-            problem.lower[j] + unit(island.rng) * (problem.upper[j] - problem.lower[j]);
+            problem.lower[j] + internal::UnitDraw(island.rng) * (problem.upper[j] - problem.lower[j]);
       }
     }
   }

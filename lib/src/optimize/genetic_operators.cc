@@ -53,7 +53,7 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
     total = size;
   }
   const double spacing = total / count;
-  double pointer = std::uniform_real_distribution<double>(0.0, spacing)(rng);
+  double pointer = UnitDraw(rng) * spacing;
   parents->clear();
   int i = 0;
   for (int k = 0; k < count; ++k) {
@@ -61,11 +61,16 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
     parents->push_back(i);
     pointer += spacing;
   }
-  std::shuffle(parents->begin(), parents->end(), rng);
+  // Fisher-Yates.
+  for (int k = count - 1; k > 0; --k) {
+    std::swap((*parents)[k], (*parents)[IndexDraw(rng, static_cast<std::uint32_t>(k + 1))]);
+  }
 }
 
 void UniformCrossover(double* a, double* b, int dimension, const int* block_of, Rng& rng,
-                      unsigned char* swapped, unsigned char* kept) {
+                      std::uint64_t* swapped, std::uint64_t* kept) {
+  // The first 64 terms' bits stay in registers; a problem has rarely more.
+  std::uint64_t swapped_low = 0, kept_low = 0;
   std::uint64_t bits = 0;
   for (int j = 0; j < dimension; ++j, bits >>= 1) {
     if (j % 64 == 0) bits = rng();
@@ -79,28 +84,46 @@ void UniformCrossover(double* a, double* b, int dimension, const int* block_of, 
     const std::uint64_t difference = differ & mask;
     x ^= difference;
     y ^= difference;
-    swapped[block_of[j]] |= difference != 0;
-    kept[block_of[j]] |= (differ & ~mask) != 0;
+    const int block = block_of[j];
+    const std::uint64_t moved = difference != 0;
+    const std::uint64_t stayed = (differ & ~mask) != 0;
+    if (block < 64) {
+      swapped_low |= moved << block;
+      kept_low |= stayed << block;
+    } else {
+      swapped[block / 64] |= moved << (block % 64);
+      kept[block / 64] |= stayed << (block % 64);
+    }
     std::memcpy(&a[j], &x, sizeof x);
     std::memcpy(&b[j], &y, sizeof y);
   }
+  swapped[0] |= swapped_low;
+  kept[0] |= kept_low;
 }
 
 void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* population) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int blocks = population->blocks;
-  std::vector<unsigned char> swapped(blocks), kept(blocks);
+  const int words = (blocks + 63) / 64;
+  std::uint64_t swapped_one = 0, kept_one = 0;
+  std::vector<std::uint64_t> swapped_many, kept_many;
+  if (words > 1) {
+    swapped_many.resize(words);
+    kept_many.resize(words);
+  }
+  std::uint64_t* swapped = words > 1 ? swapped_many.data() : &swapped_one;
+  std::uint64_t* kept = words > 1 ? kept_many.data() : &kept_one;
   for (int k = 1; k + 1 < population->size; k += 2) {
-    if (unit(rng) >= p_c) continue;
-    std::fill(swapped.begin(), swapped.end(), 0);
-    std::fill(kept.begin(), kept.end(), 0);
+    if (UnitDraw(rng) >= p_c) continue;
+    std::fill_n(swapped, words, 0);
+    std::fill_n(kept, words, 0);
     UniformCrossover(population->Genes(k), population->Genes(k + 1), population->dimension,
-                     block_of, rng, swapped.data(), kept.data());
+                     block_of, rng, swapped, kept);
     double* terms_a = population->Terms(k);
     double* terms_b = population->Terms(k + 1);
     for (int block = 0; block < blocks; ++block) {
-      if (!swapped[block]) continue;  // as in its own parent
-      if (kept[block]) {
+      const std::uint64_t bit = std::uint64_t{1} << (block % 64);
+      if (!(swapped[block / 64] & bit)) continue;  // as in its own parent
+      if (kept[block / 64] & bit) {
         terms_a[block] = terms_b[block] = kUnknown;  // a mix of both parents
       } else {
         std::swap(terms_a[block], terms_b[block]);  // as in the other parent
@@ -124,10 +147,9 @@ void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower
   const int d = population->dimension;
   const std::int64_t genes = static_cast<std::int64_t>(population->size - 1) * d;
   const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   double* first = population->Genes(1);
   for (std::int64_t g = -1;;) {
-    g += 1 + static_cast<std::int64_t>(std::floor(std::log1p(-unit(rng)) / log_keep));
+    g += 1 + static_cast<std::int64_t>(std::floor(std::log1p(-UnitDraw(rng)) / log_keep));
     if (g >= genes) break;
     const int j = static_cast<int>(g % d);
     population->Terms(1 + static_cast<int>(g / d))[block_of[j]] = kUnknown;

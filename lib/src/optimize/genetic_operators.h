@@ -15,6 +15,16 @@ namespace frictune::internal {
 
 using Rng = std::mt19937_64;
 
+// Draws from the stream defined here rather than by std:: distributions, whose
+// algorithms differ between standard libraries: a seed gives the same run everywhere.
+// Uniform in [0, 1), 53 random bits.
+inline double UnitDraw(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
+// Uniform in {0, ..., n - 1} by the multiply-shift method, without division; its bias,
+// n / 2^64, is far below anything a GA can resolve.
+inline std::uint32_t IndexDraw(Rng& rng, std::uint32_t n) {
+  return static_cast<std::uint32_t>((static_cast<unsigned __int128>(rng()) * n) >> 64);
+}
+
 // Fitness of eq. (30), f = 1 / J. A cost that is not finite, or negative, gets no share
 // of the selection (the elite still keeps the best individual); a zero cost gets an
 // infinite one.
@@ -64,11 +74,12 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
                    std::vector<int>* parents);
 
 // Uniform crossover of two individuals of `dimension` genes: each gene swapped with
-// probability 1/2. For each cost term b (block_of[j] is the term of gene j), swapped[b]
-// is set when a gene of b that differs between the mates moved and kept[b] when one
-// stayed, so the caller knows which terms are now a mix of both parents.
+// probability 1/2. For each cost term b (block_of[j] is the term of gene j), bit b of the
+// bit sets `swapped` and `kept` (64 terms per word, zeroed by the caller) is set when a
+// gene of b that differs between the mates moved, or stayed, so the caller knows which
+// terms are now a mix of both parents.
 void UniformCrossover(double* a, double* b, int dimension, const int* block_of, Rng& rng,
-                      unsigned char* swapped, unsigned char* kept);
+                      std::uint64_t* swapped, std::uint64_t* kept);
 
 // Crossover of the consecutive pairs (1, 2), (3, 4), ... of `population`, each with
 // probability p_c (slot 0, the elite, is left alone). A term a child now holds whole from
