@@ -98,6 +98,21 @@ TEST_F(Cli, OneDirectionOnlyWarnsAndReportsTheOtherBranchUnidentified) {
   EXPECT_TRUE(json.at("params").at("Fc_pos").is_number());
 }
 
+TEST_F(Cli, PaperPresetRunsOnePopulationAndLaterOptionsOverrideIt) {
+  const std::string data = testing::Table2SweepPath();
+  const CommandResult paper = Frictune("identify " + data + " --preset paper --generations 100");
+  ASSERT_EQ(paper.exit_code, 0) << paper.output;
+  EXPECT_NE(paper.output.find("population 300 in 1 islands, generations 100"), std::string::npos)
+      << paper.output;
+  const CommandResult islands =
+      Frictune("identify " + data + " --islands 3 --preset paper --generations 100");
+  ASSERT_EQ(islands.exit_code, 0) << islands.output;
+  EXPECT_NE(islands.output.find("in 3 islands"), std::string::npos) << islands.output;
+  const CommandResult bad = Frictune("identify " + data + " --preset fast");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("fast"), std::string::npos) << bad.output;
+}
+
 TEST_F(Cli, ZeroSpeedRowsAreDroppedWithAWarning) {
   const CommandResult run = Frictune("identify " + Write("z.csv", "speed,torque\n0,1\n1,1\n2,1.1\n3,1.2\n4,1.3\n") +
                            " --generations 50");

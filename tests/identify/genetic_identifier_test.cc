@@ -58,7 +58,8 @@ TEST(GeneticIdentifier, ReachesTheTable2OptimumForAtLeastNineOfTenSeeds) {
 
 // The paper's GA as section 3.3 gives it (one population, linear genes, uniform mutation
 // steps) is measured, not passed: over seeds 1-10 it ends within 1 % of the optimum in
-// none of 10 runs (all in the deceptive local minimum; docs/method.md has 50 seeds). The
+// none of 10 runs (one reaches the global basin without converging into it, nine stay
+// in the deceptive local minimum; docs/method.md has 50 seeds: 1 of 50 within 1 %). The
 // checks below are those figures, so a change in its operators shows here.
 TEST(GeneticIdentifier, ThePapersGaReachesTheTable2BasinLessOften) {
   if (testing::kSanitized) GTEST_SKIP() << "full-length GA runs are checked in the optimised build";

@@ -61,8 +61,9 @@ class GeneticAlgorithm {
     int stall_generations = 0;
     double stall_tolerance = 1e-12;
     // Called for every progress_interval-th generation and the last, in order, from the
-    // calling thread, with the generation count so far and the best cost. Islands report
-    // at each migration for the generations since the last one.
+    // calling thread, with the generation count so far and the best cost. The calls come
+    // in bursts every migration_interval generations, when the islands meet, for the
+    // generations since the last meeting.
     std::function<void(int generation, double best_cost)> progress;
     int progress_interval = 100;
   };
