@@ -28,14 +28,14 @@ void WorkerTeam::Run(int count, const std::function<void(int)>& task) {
     remaining_ = count;
   }
   if (!workers_.empty()) start_.notify_all();
-  Drain(round, count, task);
+  Drain(round, count, &task);
   // Only the tasks are waited for, not the workers: one that wakes late, on a busy
   // machine, finds nothing left and goes back to sleep without holding anyone up.
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return remaining_ == 0; });
 }
 
-void WorkerTeam::Drain(std::uint64_t round, int count, const std::function<void(int)>& task) {
+void WorkerTeam::Drain(std::uint64_t round, int count, const std::function<void(int)>* task) {
   for (;;) {
     int i;
     {
@@ -45,7 +45,7 @@ void WorkerTeam::Drain(std::uint64_t round, int count, const std::function<void(
       if (round_ != round || next_ >= count) return;
       i = next_++;
     }
-    task(i);
+    (*task)(i);
     bool last;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -69,7 +69,7 @@ void WorkerTeam::Work() {
       count = count_;
       task = task_;
     }
-    Drain(round, count, *task);
+    Drain(round, count, task);
   }
 }
 

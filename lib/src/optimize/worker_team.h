@@ -27,8 +27,9 @@ class WorkerTeam {
 
  private:
   void Work();
-  // Takes and runs tasks of round `round` until none is left.
-  void Drain(std::uint64_t round, int count, const std::function<void(int)>& task);
+  // Takes and runs tasks of round `round` until none is left. `task` is only touched
+  // for a task taken, that is while its round's Run still waits.
+  void Drain(std::uint64_t round, int count, const std::function<void(int)>* task);
 
   std::mutex mutex_;
   std::condition_variable start_;  // a new round, or stop
