@@ -39,14 +39,22 @@ void Population::CopyFrom(const Population& source, int from, int to) {
 void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
                    std::vector<int>* parents) {
   const int size = static_cast<int>(costs.size());
-  std::vector<double> cumulative(size);
+  thread_local std::vector<double> cumulative;  // scratch, kept to spare an allocation
+  cumulative.resize(size);
   bool any_infinite = false;
-  for (double cost : costs) any_infinite |= std::isinf(Fitness(cost));
   double total = 0.0;
   for (int i = 0; i < size; ++i) {
     const double f = Fitness(costs[i]);
-    total += any_infinite ? std::isinf(f) : f;
+    any_infinite |= std::isinf(f);
+    total += f;
     cumulative[i] = total;
+  }
+  if (any_infinite) {  // zero costs share everything
+    total = 0.0;
+    for (int i = 0; i < size; ++i) {
+      total += std::isinf(Fitness(costs[i]));
+      cumulative[i] = total;
+    }
   }
   if (!(total > 0.0)) {
     for (int i = 0; i < size; ++i) cumulative[i] = i + 1.0;
@@ -167,7 +175,7 @@ void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* l
            const double* upper, const int* block_of, Rng& rng, const Population& parents,
            Population* children) {
   children->CopyFrom(parents, parents.Best(), 0);
-  std::vector<int> chosen;
+  thread_local std::vector<int> chosen;  // scratch, kept to spare an allocation
   SelectParents(parents.costs, parents.size - 1, rng, &chosen);
   for (int k = 0; k + 1 < parents.size; ++k) children->CopyFrom(parents, chosen[k], k + 1);
   CrossPairs(options.crossover_probability, block_of, rng, children);
