@@ -1,5 +1,6 @@
 #include "frictune/identify/genetic_identifier.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -22,30 +23,38 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
                                 std::to_string(kMaxParameters) + " parameters");
   }
   const ModelObjective objective(problem.model, *problem.data);
-  // The GA searches the layout's coordinates: ln vs for the Stribeck speeds (they span
-  // decades), the value itself elsewhere.
+  // The GA searches the layout's coordinates (ln vs for the Stribeck speeds, which span
+  // decades; the value itself elsewhere), or every parameter's value as the paper does.
+  const bool layout_scales = scales_ == SearchScales::kLayout;
+  auto decode = [&layout, layout_scales](const double* z, double* p) {
+    if (layout_scales) {
+      layout.FromSearch(z, p);
+    } else {
+      std::copy(z, z + layout.size(), p);
+    }
+  };
   BoxProblem box;
-  box.lower = layout.ToSearch(problem.bounds.lower);
-  box.upper = layout.ToSearch(problem.bounds.upper);
-  box.cost = [&objective, &layout](const double* z) {
+  box.lower = layout_scales ? layout.ToSearch(problem.bounds.lower) : problem.bounds.lower;
+  box.upper = layout_scales ? layout.ToSearch(problem.bounds.upper) : problem.bounds.upper;
+  box.cost = [&objective, &decode](const double* z) {
     std::array<double, kMaxParameters> p;
-    layout.FromSearch(z, p.data());
+    decode(z, p.data());
     return objective.Cost(p.data());
   };
   // With no shared parameter the branches are independent terms of J_e: a child keeps a
   // parent's branch term when it inherits that branch's genes unchanged.
   if (objective.Blocks() > 1) {
     box.block_of = layout.CostBlocks();
-    box.block_cost = [&objective, &layout](int branch, const double* z) {
+    box.block_cost = [&objective, &decode](int branch, const double* z) {
       std::array<double, kMaxParameters> p;
-      layout.FromSearch(z, p.data());
+      decode(z, p.data());
       return objective.BlockCost(branch, p.data());
     };
   }
 
   const MinimizeResult result = algorithm_.Minimize(box);
   std::vector<double> params(layout.size());
-  layout.FromSearch(result.x.data(), params.data());
+  decode(result.x.data(), params.data());
   Fit fit = ScoredFit(problem, Name(), std::move(params));
   fit.cost_history = result.best_cost_history;
   FitStage stage;

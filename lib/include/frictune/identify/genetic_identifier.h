@@ -10,12 +10,18 @@ namespace frictune {
 // a global method: a start point is not used.
 class GeneticIdentifier : public Identifier {
  public:
-  explicit GeneticIdentifier(GeneticAlgorithm::Options options) : algorithm_(std::move(options)) {}
+  // The genes: each parameter on its layout's search scale by default (ln vs, since vs
+  // spans decades), or every parameter's value itself, as in the paper.
+  enum class SearchScales { kLayout, kLinear };
+  explicit GeneticIdentifier(GeneticAlgorithm::Options options,
+                             SearchScales scales = SearchScales::kLayout)
+      : algorithm_(std::move(options)), scales_(scales) {}
   std::string Name() const override { return "ga"; }
   Fit Identify(const IdentifyProblem& problem) const override;
 
  private:
   GeneticAlgorithm algorithm_;
+  SearchScales scales_;
 };
 
 }  // namespace frictune

@@ -15,6 +15,8 @@ namespace frictune {
 // The settings of every method a pipeline may contain.
 struct PipelineOptions {
   GeneticAlgorithm::Options ga;
+  GeneticIdentifier::SearchScales ga_scales =
+      GeneticIdentifier::SearchScales::kLayout;
   CeresIdentifier::Options ceres;
   NloptIdentifier::Options nlopt;
   SeparableIdentifier::Options separable;
