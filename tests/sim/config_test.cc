@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -12,13 +13,14 @@
 namespace frictune {
 namespace {
 
-// Runs `change` on a default configuration and returns the message Simulate throws.
+// Runs `change` on a default configuration and returns the message that it or Simulate
+// throws.
 template <typename Change>
 std::string Rejection(Change change) {
   SimulationConfig config;
   config.scenario.duration = 0.01;
-  change(config);
   try {
+    change(config);
     Simulate(config);
   } catch (const std::invalid_argument& error) {
     return error.what();
@@ -49,7 +51,15 @@ TEST(Config, BadValuesAreRejectedNamingTheKeyAndTheValue) {
   EXPECT_EQ(Rejection([](SimulationConfig& c) { c.control.sample_time = 0.0; }),
             "control.sample_time must be > 0, while 0 was given");
   EXPECT_EQ(Rejection([](SimulationConfig& c) { ApplyConfigOverride("plant.arm_mass=nan", &c); }),
-            "plant.arm_mass must be >= 0, while nan was given");
+            "plant.arm_mass must be a finite number, while 'nan' was given");
+  EXPECT_EQ(Rejection([](SimulationConfig& c) { ApplyConfigOverride("plant.arm_mass=1e400", &c); }),
+            "plant.arm_mass must be a finite number, while '1e400' was given");
+  // A JSON text cannot hold NaN, but a document built in code can.
+  EXPECT_EQ(Rejection([](SimulationConfig& c) {
+              const nlohmann::json json = {{"plant", {{"arm_mass", std::nan("")}}}};
+              ApplyConfigJson(json, "built", &c);
+            }),
+            "built: plant.arm_mass must be a finite number, while NaN or infinity was given");
   EXPECT_EQ(Rejection([](SimulationConfig& c) { c.control.substeps = 0; }),
             "control.substeps must be >= 1, while 0 was given");
   EXPECT_EQ(Rejection([](SimulationConfig& c) { c.controller = "lqr"; }),

@@ -1,5 +1,6 @@
 #include "frictune/sim/config.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -29,6 +30,10 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
         using T = std::remove_pointer_t<decltype(target)>;
         if constexpr (std::is_same_v<T, double>) {
           if (!value.is_number()) RejectType(key, "a number", seen);
+          // A JSON text has no NaN, but a document built in code may hold one.
+          if (!std::isfinite(value.get<double>())) {
+            RejectType(key, "a finite number", "NaN or infinity");
+          }
           *target = value.get<double>();
         } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
           if (!value.is_number_integer() || (std::is_same_v<T, std::uint64_t> && value.get<long long>() < 0)) {
@@ -46,8 +51,8 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
       field.target);
 }
 
-// Text from the command line: numbers parsed in full (so "nan" and "1e400" reach the
-// range checks and are rejected there with the value), everything else as a string.
+// Text from the command line: numbers parsed in full, "nan" and "1e400" refused with the
+// text as typed, everything else as a string.
 nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& text) {
   if (std::holds_alternative<std::string*>(field.target) ||
       std::holds_alternative<Kind*>(field.target)) {
@@ -56,6 +61,7 @@ nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& t
   char* end = nullptr;
   const double number = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') RejectType(field.key, "a number", "'" + text + "'");
+  if (!std::isfinite(number)) RejectType(field.key, "a finite number", "'" + text + "'");
   if (std::holds_alternative<double*>(field.target)) return number;
   const long long integer = std::strtoll(text.c_str(), &end, 10);
   if (*end != '\0') RejectType(field.key, "an integer", "'" + text + "'");

@@ -15,7 +15,37 @@ namespace {
 // margin for the friction's stiction slope, the stiffest part of the plant.
 constexpr double kRk4StableStep = 2.0;
 
+// The first quantity of a sample that is not finite, or nullptr.
+const char* FirstNonFinite(const TrajectorySample& sample) {
+  const std::pair<const char*, double> values[] = {
+      {"angle", sample.angle},
+      {"reference", sample.reference},
+      {"controller current", sample.current},
+      {"motor torque", sample.motor_torque},
+      {"sliding variable", sample.sliding_variable},
+      {"uncertainty estimate", sample.uncertainty_estimate},
+      {"equilibrator torque", sample.equilibrator_torque},
+      {"gravity torque", sample.gravity_torque},
+      {"friction torque", sample.friction_torque},
+      {"disturbance torque", sample.disturbance_torque},
+  };
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) return name;
+  }
+  return nullptr;
+}
+
+std::string DivergedMessage(double time, const std::string& why) {
+  std::ostringstream message;
+  message << "diverged at t = " << time << " s: " << why
+          << " (the controller's gains or the step are too aggressive for this plant)";
+  return message.str();
+}
+
 }  // namespace
+
+SimulationDiverged::SimulationDiverged(double time, const std::string& what)
+    : std::runtime_error(DivergedMessage(time, what)), time_(time) {}
 
 Simulator::Simulator(const Manipulator& plant, const Disturbance& disturbance,
                      const ReferenceSettings& reference, const DigitalControlSettings& settings)
@@ -84,6 +114,15 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
     sample.gravity_torque = plant_.GravityTorque(state[0]);
     sample.friction_torque = plant_.FrictionTorque(state[1]);
     sample.disturbance_torque = disturbance_.Torque(t);
+    if (const char* quantity = FirstNonFinite(sample)) {
+      throw SimulationDiverged(t, std::string("the ") + quantity + " is not finite");
+    }
+    if (std::abs(sample.angle) > kDivergedAngle) {
+      std::ostringstream why;
+      why << "|angle| = " << std::abs(sample.angle) << " rad exceeds " << kDivergedAngle
+          << " rad";
+      throw SimulationDiverged(t, why.str());
+    }
     trajectory.push_back(sample);
     if (k == periods) break;
 

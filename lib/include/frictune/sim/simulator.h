@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include "frictune/control/controller.h"
 #include "frictune/plant/disturbance.h"
@@ -18,6 +20,17 @@ struct DigitalControlSettings {
   double current_limit = 3.0;  // drive saturation |I| <= this [A], > 0
 };
 
+// A closed-loop run stopped because the state or the controller left the finite numbers
+// (or the joint turned further than kDivergedAngle): what() is "diverged at t = T s: ...".
+class SimulationDiverged : public std::runtime_error {
+ public:
+  SimulationDiverged(double time, const std::string& what);
+  double time() const { return time_; }  // the first sample that diverged [s]
+
+ private:
+  double time_;
+};
+
 // The closed loop: at each sample t_k = k Ts the controller reads the sensor and the
 // reference and sets the current, which the drive saturates and holds (zero-order hold)
 // while the plant is integrated to t_k+1 by `substeps` fixed RK4 steps; the disturbance
@@ -31,8 +44,13 @@ class Simulator {
 
   using State = std::array<double, 2>;  // theta [rad], theta' [rad/s]
 
+  // |theta| beyond which a run counts as diverged [rad]: 160,000 turns, far past any
+  // joint's travel, while e^2 integrated over a run stays far from overflow.
+  static constexpr double kDivergedAngle = 1e6;
+
   // Runs from `initial` for `duration` [s] (rounded to whole periods); returns one sample
-  // per period, the last at the end.
+  // per period, the last at the end. Throws SimulationDiverged at the first sample with a
+  // value that is not finite or an angle beyond kDivergedAngle, so no NaN or Inf leaves.
   Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
                  double duration) const;
 
