@@ -1,12 +1,23 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "frictune/data/drive.h"
 
 namespace frictune::cli {
+
+// A bad command-line value found only when the run starts (e.g. a --bound that the data's
+// default box makes empty): main prints it like a parse error and exits 2. The message
+// names the option and the value.
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 // A subcommand's work, chosen while parsing and run after it; returns the exit code.
 using Runner = std::function<int()>;

@@ -32,14 +32,16 @@ int RunCompare(CompareOptions options) {
       CompareMethods(problem.data, problem.bounds, methods, settings.pipeline);
 
   const Measurements& data = problem.data;
+  const bool seeded = MethodsUseSeed(methods);
   std::cout << "frictune compare: " << data.source << " (" << data.size() << " rows: "
             << data.CountPositive() << " positive, " << data.CountNegative()
-            << " negative speeds), seed " << settings.pipeline.ga.seed << "\n\n"
+            << " negative speeds)"
+            << (seeded ? ", seed " + std::to_string(settings.pipeline.ga.seed) : "") << "\n\n"
             << FormatComparisonTable(comparison);
   if (!settings.json_path.empty()) {
     nlohmann::json json = ComparisonToJson(comparison);
     json["data"] = data.source;
-    json["seed"] = settings.pipeline.ga.seed;
+    if (seeded) json["seed"] = settings.pipeline.ga.seed;
     WriteFileAtomically(settings.json_path, json.dump(2) + "\n");
   }
   return 0;
@@ -63,12 +65,15 @@ void AddCompareCommand(CLI::App& app, Runner* runner) {
   command->add_option("--methods", options->methods, "Comma-separated methods")
       ->capture_default_str();
   AddIdentifierOptions(*command, &options->settings);
-  command->callback([options, runner] {
+  command->callback([command, options, runner] {
+    std::vector<std::string> methods;
     try {
-      CheckMethods("--methods", ParseMethodList(options->methods), options->settings.pipeline);
+      methods = ParseMethodList(options->methods);
     } catch (const std::invalid_argument& error) {
       throw CLI::ValidationError("--methods", error.what());
     }
+    CheckOptionsApply(*command, methods, options->settings);
+    CheckMethods("--methods", methods, options->settings.pipeline);
     *runner = [options] { return RunCompare(*options); };
   });
 }

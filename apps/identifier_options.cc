@@ -1,11 +1,57 @@
 #include "identifier_options.h"
 
 #include <cstdio>
+#include <iostream>
 #include <map>
 
 #include "frictune/data/csv_reader.h"
 
 namespace frictune::cli {
+namespace {
+
+// The option groups of the three configurable kinds of stage, and the prefix of a stage of
+// that kind in a method string.
+struct StageGroup {
+  const char* group;
+  const char* stage;
+};
+constexpr StageGroup kGa{"GA (ga)", "ga"};
+constexpr StageGroup kCeres{"Ceres (ceres)", "ceres"};
+constexpr StageGroup kNlopt{"NLopt (nlopt:ALGORITHM)", "nlopt:"};
+
+std::vector<std::string> Stages(const std::string& method) {
+  std::vector<std::string> stages;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = method.find('+', begin);
+    stages.push_back(method.substr(begin, end == std::string::npos ? end : end - begin));
+    if (end == std::string::npos) return stages;
+    begin = end + 1;
+  }
+}
+
+bool IsStage(const std::string& stage, const StageGroup& kind) {
+  return kind.stage[std::char_traits<char>::length(kind.stage) - 1] == ':'
+             ? stage.rfind(kind.stage, 0) == 0
+             : stage == kind.stage;
+}
+
+bool AnyStage(const std::vector<std::string>& methods, const StageGroup& kind) {
+  for (const auto& method : methods) {
+    for (const auto& stage : Stages(method)) {
+      if (IsStage(stage, kind)) return true;
+    }
+  }
+  return false;
+}
+
+std::string JoinQuoted(const std::vector<std::string>& methods) {
+  std::string list;
+  for (const auto& method : methods) list += (list.empty() ? "'" : ", '") + method + "'";
+  return list;
+}
+
+}  // namespace
 
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   PipelineOptions& p = settings->pipeline;
@@ -17,10 +63,13 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
                      "defaults scale with the data: Fc,Fs in [0, 2 max|torque|],\n"
                      "vs in [min|speed|/10, 2 max|speed|], sigma in [0, 2 max|torque|/max|speed|]");
   AddDriveOptions(command, &settings->drive);
+  command.add_flag("--flip-sign", settings->csv.flip_sign,
+                   "Negate the torque (or current) column: for drives that record the\n"
+                   "opposite sign convention (negative torque at positive speed)");
   command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
-  const std::string ga = "GA (ga)";
+  const std::string ga = kGa.group;
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str()
@@ -66,7 +115,7 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(ga);
 
-  const std::string ceres = "Ceres (ceres)";
+  const std::string ceres = kCeres.group;
   const std::map<std::string, CeresIdentifier::TrustRegion> strategies = {
       {"levenberg-marquardt", CeresIdentifier::TrustRegion::kLevenbergMarquardt},
       {"dogleg", CeresIdentifier::TrustRegion::kDogleg}};
@@ -108,7 +157,7 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(ceres);
 
-  const std::string nlopt = "NLopt (nlopt:ALGORITHM)";
+  const std::string nlopt = kNlopt.group;
   command.add_option("--local", p.nlopt.local_algorithm,
                      "Local algorithm inside G_MLSL* and AUGLAG*")
       ->capture_default_str()
@@ -146,14 +195,70 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
   }
 }
 
+void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& methods,
+                       const IdentifierSettings& settings) {
+  const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
+  // Each island breeds apart, and selection needs two parents in every one.
+  if (AnyStage(methods, kGa) && ga.population / ga.islands < 2) {
+    const bool islands_given = command.get_option("--islands")->count() > 0;
+    throw CLI::ValidationError(
+        "--population",
+        "--population " + std::to_string(ga.population) + " is split over " +
+            std::to_string(ga.islands) + " islands (--islands" +
+            (islands_given ? "" : ", the default") + "), " +
+            std::to_string(ga.population / ga.islands) +
+            " per island, and the GA needs at least 2 per island: raise --population to " +
+            std::to_string(2 * ga.islands) + " or more, or lower --islands (1 = one population)");
+  }
+  for (const StageGroup& kind : {kGa, kCeres, kNlopt}) {
+    if (AnyStage(methods, kind)) continue;
+    for (const CLI::Option* option : command.get_options()) {
+      if (option->get_group() == kind.group && option->count() > 0) {
+        std::cerr << "warning: " << option->get_name() << " applies to " << kind.stage
+                  << " stages, and " << JoinQuoted(methods) << " has none: ignored\n";
+      }
+    }
+  }
+  if (!MethodsUseSeed(methods) && command.get_option("--seed")->count() > 0) {
+    std::cerr << "warning: --seed does not change " << JoinQuoted(methods)
+              << " (deterministic): ignored\n";
+  }
+}
+
+bool MethodsUseSeed(const std::vector<std::string>& methods) {
+  for (const auto& method : methods) {
+    for (const auto& stage : Stages(method)) {
+      if (IsStage(stage, kGa)) return true;
+      if (!IsStage(stage, kNlopt)) continue;
+      for (const char* random : {"CRS", "ISRES", "ESCH", "MLSL", "STOGO_RAND"}) {
+        if (stage.find(random) != std::string::npos) return true;
+      }
+    }
+  }
+  return false;
+}
+
 LoadedProblem LoadProblem(const IdentifierSettings& settings) {
   LoadedProblem problem;
-  problem.data = ReadMeasurementsCsv(settings.data_path, settings.drive, &problem.warnings);
+  problem.data =
+      ReadMeasurementsCsv(settings.data_path, settings.drive, &problem.warnings, settings.csv);
   CheckIdentifiable(problem.data, &problem.warnings);
   PrintWarnings(problem.warnings);
   problem.bounds = DefaultStribeckBounds(problem.data);
-  for (const auto& assignment : settings.bounds) problem.bounds.Apply(assignment);
   problem.bounds.Validate();
+  // Each --bound sets both ends of one parameter, so the box is checked after each.
+  for (const auto& assignment : settings.bounds) {
+    try {
+      problem.bounds.Apply(assignment);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(std::string("--bound: ") + error.what());
+    }
+    try {
+      problem.bounds.Validate();
+    } catch (const std::invalid_argument& error) {
+      throw UsageError("--bound '" + assignment + "': " + error.what());
+    }
+  }
   return problem;
 }
 

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "frictune/data/csv_reader.h"
 #include "frictune/data/drive.h"
 #include "frictune/data/measurements.h"
 #include "command.h"
@@ -17,15 +18,26 @@ namespace frictune::cli {
 struct IdentifierSettings {
   std::string data_path;
   Drive drive;
+  CsvReadOptions csv;
   std::vector<std::string> bounds;  // NAME=LOWER:UPPER
   PipelineOptions pipeline;
   std::string json_path;
   bool quiet = false;
 };
 
-// Adds DATA.csv, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and NLopt
-// options.
+// Adds DATA.csv, --bound, the drive, --flip-sign, --seed, --json, --quiet and the GA,
+// Ceres and NLopt options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
+
+// After parsing, for the methods chosen: a GA too small for its islands is a usage error
+// that says what to change (throws CLI::ValidationError naming --population), and each
+// option given for a kind of stage none of the methods has is a printed warning.
+void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& methods,
+                       const IdentifierSettings& settings);
+
+// Whether any method's result depends on --seed: a GA stage or a stochastic NLopt
+// algorithm (random starts or a random population). A deterministic method prints no seed.
+bool MethodsUseSeed(const std::vector<std::string>& methods);
 
 // Before a run: the NLopt seed follows --seed, and the GA reports its progress to
 // `progress` (which must outlive the run).
@@ -37,7 +49,7 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
                   const PipelineOptions& options);
 
 // Reads the data (printing its warnings) and builds the search box from the defaults and
-// --bound. Throws DataError or std::invalid_argument.
+// --bound. Throws DataError for the data, UsageError naming a bad --bound.
 struct LoadedProblem {
   Measurements data;
   StribeckBounds bounds;

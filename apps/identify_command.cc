@@ -17,12 +17,19 @@ struct IdentifyOptions {
   std::string method = "ga";
 };
 
-// The GA's size, for a method with a GA stage: "population 300 in 4 islands, ...".
-std::string GaSummary(const std::string& method, const IdentifierSettings& settings) {
-  if (method != "ga" && method.rfind("ga+", 0) != 0) return "";
-  const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
-  return "population " + std::to_string(ga.population) + " in " + std::to_string(ga.islands) +
-         " islands, generations " + std::to_string(ga.generations) + ", ";
+// The GA's size for a method with a GA stage, and the seed for one that uses it:
+// " (population 300 in 4 islands, generations 10000, seed 1)"; empty for a deterministic
+// method.
+std::string MethodSummary(const std::string& method, const IdentifierSettings& settings) {
+  if (!MethodsUseSeed({method})) return "";
+  std::string summary;
+  if (method == "ga" || method.rfind("ga+", 0) == 0) {
+    const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
+    summary = "population " + std::to_string(ga.population) + " in " +
+              std::to_string(ga.islands) + " islands, generations " +
+              std::to_string(ga.generations) + ", ";
+  }
+  return " (" + summary + "seed " + std::to_string(settings.pipeline.ga.seed) + ")";
 }
 
 int RunIdentify(IdentifyOptions options) {
@@ -38,13 +45,12 @@ int RunIdentify(IdentifyOptions options) {
   std::cout << "frictune identify: " << data.source << " (" << data.size() << " rows: "
             << data.CountPositive() << " positive, " << data.CountNegative()
             << " negative speeds)\n"
-            << "method: " << options.method << " (" << GaSummary(options.method, settings)
-            << "seed " << settings.pipeline.ga.seed << ")\n\n"
+            << "method: " << options.method << MethodSummary(options.method, settings) << "\n\n"
             << FormatFitTable(fit, data.MeanAbsTorque());
   if (!settings.json_path.empty()) {
     nlohmann::json json = FitToJson(fit);
     json["data"] = data.source;
-    json["seed"] = settings.pipeline.ga.seed;
+    if (MethodsUseSeed({options.method})) json["seed"] = settings.pipeline.ga.seed;
     json["cost_history"] = fit.cost_history;
     WriteFileAtomically(settings.json_path, json.dump(2) + "\n");
   }
@@ -74,7 +80,8 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
                       "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
       ->capture_default_str();
   AddIdentifierOptions(*command, &options->settings);
-  command->callback([options, runner] {
+  command->callback([command, options, runner] {
+    CheckOptionsApply(*command, {options->method}, options->settings);
     CheckMethods("--method", {options->method}, options->settings.pipeline);
     *runner = [options] { return RunIdentify(*options); };
   });

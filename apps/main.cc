@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   }
   try {
     return runner();
+  } catch (const frictune::cli::UsageError& error) {
+    std::cerr << "error: " << error.what() << '\n';
+    return 2;
   } catch (const std::exception& error) {
     std::cerr << "error: " << error.what() << '\n';
     return 1;

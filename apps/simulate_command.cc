@@ -14,11 +14,18 @@
 namespace frictune::cli {
 namespace {
 
+// One configuration key set on the command line, and the option that set it.
+struct CommandLineSetting {
+  std::string option;  // "--load", "--set", ...
+  std::string key;     // "plant.payload"
+  std::string value;   // as typed
+};
+
 struct SimulateOptions {
   std::string config_path;
   // Specific flags, each the short form of one configuration key, applied in order
   // after the file and before --set.
-  std::vector<std::pair<std::string, std::string>> flags;
+  std::vector<CommandLineSetting> flags;
   std::vector<std::string> overrides;
   std::string json_path;
   std::string csv_path;
@@ -51,15 +58,57 @@ void PrintMetrics(const SimulationConfig& config, const SimulationResult& result
             << '\n';
 }
 
+std::string Describe(const CommandLineSetting& setting) {
+  return setting.option == "--set" ? "--set '" + setting.key + "=" + setting.value + "'"
+                                   : setting.option + " '" + setting.value + "'";
+}
+
+// The flags, then each --set, applied to the configuration. A value the configuration
+// refuses is a usage error naming the option and the value.
+std::vector<CommandLineSetting> ApplyCommandLine(const SimulateOptions& options,
+                                                 SimulationConfig* config) {
+  std::vector<CommandLineSetting> settings = options.flags;
+  for (const std::string& assignment : options.overrides) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      throw UsageError("--set '" + assignment + "' must have the form KEY=VALUE");
+    }
+    settings.push_back({"--set", assignment.substr(0, equals), assignment.substr(equals + 1)});
+  }
+  for (const CommandLineSetting& setting : settings) {
+    try {
+      ApplyConfigOverride(setting.key + "=" + setting.value, config);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(Describe(setting) + ": " + error.what());
+    }
+  }
+  return settings;
+}
+
+// Runs the simulation. The library names a bad setting by its key at the start of the
+// message; when the command line set that key, the error is a usage error.
+SimulationResult SimulateReportingUsage(const SimulationConfig& config,
+                                        const std::vector<CommandLineSetting>& settings) {
+  try {
+    return Simulate(config);
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    for (auto setting = settings.rbegin(); setting != settings.rend(); ++setting) {
+      if (message.rfind(setting->key + " ", 0) == 0) {
+        throw UsageError(Describe(*setting) + ": " + message);
+      }
+    }
+    throw;
+  }
+}
+
 int RunSimulate(const SimulateOptions& options) {
   SimulationConfig config;
   if (!options.config_path.empty()) {
     ApplyConfigJson(ReadJsonFile(options.config_path), options.config_path, &config);
   }
-  for (const auto& [key, value] : options.flags) ApplyConfigOverride(key + "=" + value, &config);
-  for (const std::string& assignment : options.overrides) ApplyConfigOverride(assignment, &config);
-
-  const SimulationResult result = Simulate(config);
+  const std::vector<CommandLineSetting> settings = ApplyCommandLine(options, &config);
+  const SimulationResult result = SimulateReportingUsage(config, settings);
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));
   }
@@ -89,7 +138,10 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
   auto flag = [command, options](const std::string& name, const std::string& key,
                                  const std::string& help) {
     return command->add_option_function<std::string>(
-        name, [options, key](const std::string& value) { options->flags.emplace_back(key, value); },
+        name,
+        [options, name, key](const std::string& value) {
+          options->flags.push_back({name, key, value});
+        },
         help + " (sets " + key + ")");
   };
   flag("--controller", "controller.kind", "anftsm | smc | tsm | ntsm | pid")
@@ -101,8 +153,7 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
       ->add_option_function<std::string>(
           "--compensation",
           [options](const std::string& value) {
-            options->flags.emplace_back("friction.compensation",
-                                        value == "on" ? "model" : value);
+            options->flags.push_back({"--compensation", "friction.compensation", value});
           },
           "Friction compensation: on (the plant's model) | off | an identify JSON "
           "(sets friction.compensation)");
@@ -115,7 +166,8 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
           "--switching",
           [options](const std::string& value) {
             for (const char* controller : {"anftsm", "smc", "tsm", "ntsm"}) {
-              options->flags.emplace_back(std::string(controller) + ".switching", value);
+              options->flags.push_back(
+                  {"--switching", std::string(controller) + ".switching", value});
             }
           },
           "sat | sgn for every sliding-mode controller (sets *.switching)")

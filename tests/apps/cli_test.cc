@@ -119,10 +119,97 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(Frictune("nonsense").exit_code, 2);
 }
 
-TEST_F(Cli, BadBoundExitsOneNamingIt) {
-  const CommandResult run = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=0:1");
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("vs_pos"), std::string::npos);
+TEST_F(Cli, BadBoundExitsTwoNamingOptionAndValue) {
+  const CommandResult range = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=0:1");
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_EQ(range.output,
+            "error: --bound 'vs_pos=0:1': lower bound of vs_pos must be > 0 (a Stribeck speed), "
+            "while 0 was given\n");
+  const CommandResult syntax = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=a:1");
+  EXPECT_EQ(syntax.exit_code, 2);
+  EXPECT_EQ(syntax.output, "error: --bound: bound 'vs_pos=a:1': 'a' is not a finite number\n");
+  const CommandResult name = Frictune("identify " + testing::Table2SweepPath() + " --bound vs=0.1:1");
+  EXPECT_EQ(name.exit_code, 2);
+  EXPECT_NE(name.output.find("unknown Stribeck parameter 'vs'"), std::string::npos) << name.output;
+}
+
+// The default of 4 islands is one the user never chose: the message says so and what to
+// change.
+TEST_F(Cli, APopulationTooSmallForItsIslandsSaysWhatToChange) {
+  const CommandResult run = Frictune("identify " + testing::Table2SweepPath() + " --population 7");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--population 7 is split over 4 islands (--islands, the default), 1 "
+                            "per island, and the GA needs at least 2 per island: raise "
+                            "--population to 8 or more, or lower --islands"),
+            std::string::npos)
+      << run.output;
+  // The advice holds: 8 runs, and so does 7 on fewer islands.
+  EXPECT_EQ(Frictune("identify " + testing::Table2SweepPath() +
+                     " --population 8 --generations 5 --quiet").exit_code, 0);
+  EXPECT_EQ(Frictune("identify " + testing::Table2SweepPath() +
+                     " --population 7 --islands 3 --generations 5 --quiet").exit_code, 0);
+  // A method without a GA stage does not care.
+  EXPECT_EQ(Frictune("identify " + testing::Table2SweepPath() +
+                     " --method separable --population 7").exit_code, 0);
+}
+
+TEST_F(Cli, OptionsForAnotherMethodWarnAndADeterministicMethodPrintsNoSeed) {
+  const CommandResult run = Frictune("identify " + testing::Table2SweepPath() +
+                                     " --method separable --generations 50 --max-iterations 9 "
+                                     "--seed 4 --json " + Path("s.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: --generations applies to ga stages, and 'separable' has "
+                            "none: ignored"),
+            std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("warning: --max-iterations applies to ceres stages"),
+            std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("warning: --seed does not change 'separable' (deterministic)"),
+            std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("method: separable\n"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("seed 4"), std::string::npos) << run.output;
+  std::ifstream file(Path("s.json"));
+  EXPECT_FALSE(nlohmann::json::parse(file).contains("seed"));
+
+  // The GA uses what it is given, so it warns about nothing and prints its seed.
+  const CommandResult ga = Frictune("identify " + testing::Table2SweepPath() +
+                                    " --generations 20 --seed 4 --quiet");
+  ASSERT_EQ(ga.exit_code, 0) << ga.output;
+  EXPECT_EQ(ga.output.find("warning"), std::string::npos) << ga.output;
+  EXPECT_NE(ga.output.find("seed 4)"), std::string::npos) << ga.output;
+}
+
+// A ragged row names the fields it has and the header's; a missing column lists those
+// present; a semicolon-separated file with a comma header says what it looks like.
+TEST_F(Cli, BadFileContentExitsOneWithFileLineAndColumn) {
+  const std::string ragged = Write("ragged.csv", "speed,torque\n1,2\n3,4,5\n");
+  const CommandResult row = Frictune("identify " + ragged);
+  EXPECT_EQ(row.exit_code, 1);
+  EXPECT_EQ(row.output, "error: " + ragged + ":3:3: row has 3 fields, the header has 2\n");
+  const std::string missing = Write("missing.csv", "velocity,torque\n1,2\n");
+  const CommandResult column = Frictune("identify " + missing);
+  EXPECT_EQ(column.exit_code, 1);
+  EXPECT_EQ(column.output, "error: " + missing +
+                               ":1: missing required column 'speed' (the header has: velocity, "
+                               "torque)\n");
+}
+
+TEST_F(Cli, OppositeSignConventionIsRefusedWithAHintAndReadWithFlipSign) {
+  std::string text = "speed,torque\n";
+  for (double v : {-3.0, -2.0, -1.5, -1.0, -0.7, -0.4, -0.2, -0.1, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5, 2.0, 3.0}) {
+    text += std::to_string(v) + "," + std::to_string(v > 0 ? -(1.0 + 0.2 * v) : 1.0 - 0.2 * v) + "\n";
+  }
+  const std::string csv = Write("flipped.csv", text);
+  const CommandResult refused = Frictune("identify " + csv + " --method separable");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find("--flip-sign"), std::string::npos) << refused.output;
+  const CommandResult flipped =
+      Frictune("identify " + csv + " --method separable --flip-sign --json " + Path("f.json"));
+  ASSERT_EQ(flipped.exit_code, 0) << flipped.output;
+  std::ifstream file(Path("f.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  // Flipped, the data are 1 + 0.2 |v| per branch: the viscous slope is recovered exactly.
+  EXPECT_NEAR(json.at("params").at("sigma_pos").get<double>(), 0.2, 1e-6);
+  EXPECT_NEAR(json.at("params").at("sigma_neg").get<double>(), 0.2, 1e-6);
 }
 
 TEST_F(Cli, HelpTeachesAndExitsZero) {

@@ -62,14 +62,72 @@ TEST(SimulateCli, BadValueFailsWithOneLineNamingTheKeyAndLeavesNoFile) {
   const std::string json_path = TempPath("bad.json");
   std::filesystem::remove(json_path);
   const CommandResult run = Simulate("--set plant.rotor_inertia=-1 --json " + json_path);
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.output, "error: plant.rotor_inertia must be >= 0, while -1 was given\n");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.output,
+            "error: --set 'plant.rotor_inertia=-1': plant.rotor_inertia must be >= 0, while -1 "
+            "was given\n");
   EXPECT_FALSE(std::filesystem::exists(json_path));
 }
 
 TEST(SimulateCli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(Simulate("--controller lqr").exit_code, 2);
   EXPECT_EQ(Simulate("--reference ramp").exit_code, 2);
+}
+
+// Every bad command-line value exits 2 and names the option and the value, whether the
+// option's own check, the configuration's type check or the simulator's range check finds
+// it; a bad file exits 1 naming the file.
+TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
+  const struct {
+    const char* arguments;
+    const char* message;
+  } cases[] = {
+      {"--load heavy", "error: --load 'heavy': plant.payload must be a number, while 'heavy' was given\n"},
+      {"--load -1", "error: --load '-1': plant.payload must be >= 0, while -1 was given\n"},
+      {"--set plant.payload=nan",
+       "error: --set 'plant.payload=nan': plant.payload must be a finite number, while 'nan' was given\n"},
+      {"--set plant.mass_of_moon=1",
+       "error: --set 'plant.mass_of_moon=1': --set: unknown key 'plant.mass_of_moon' (the keys are "
+       "those of data/picking_manipulator.json)\n"},
+      {"--set plant.payload", "error: --set 'plant.payload' must have the form KEY=VALUE\n"},
+      {"--sample-time 0", "error: --sample-time '0': control.sample_time must be > 0, while 0 was given\n"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult run = Simulate(std::string(c.arguments) + " --duration 0.01");
+    EXPECT_EQ(run.exit_code, 2) << c.arguments;
+    EXPECT_EQ(run.output, c.message) << c.arguments;
+  }
+  const std::string bad_fit = TempPath("bad_fit.json");
+  std::ofstream(bad_fit) << "{\"params\": 3}";
+  const CommandResult file = Simulate("--friction " + bad_fit + " --duration 0.01");
+  EXPECT_EQ(file.exit_code, 1) << file.output;
+  EXPECT_NE(file.output.find(bad_fit), std::string::npos) << file.output;
+  std::filesystem::remove(bad_fit);
+}
+
+// --set friction.compensation=on means what --compensation on means: the plant's model.
+TEST(SimulateCli, CompensationOnIsTheSameThroughTheFlagAndSet) {
+  const CommandResult flag = Simulate("--duration 0.5 --compensation on");
+  const CommandResult set = Simulate("--duration 0.5 --set friction.compensation=on");
+  const CommandResult model = Simulate("--duration 0.5 --set friction.compensation=model");
+  const CommandResult off = Simulate("--duration 0.5 --compensation off");
+  ASSERT_EQ(flag.exit_code, 0) << flag.output;
+  ASSERT_EQ(set.exit_code, 0) << set.output;
+  EXPECT_EQ(flag.output, set.output);
+  EXPECT_EQ(flag.output, model.output);
+  EXPECT_NE(flag.output, off.output);  // compensation changes the run, so the test can fail
+}
+
+// A loop unstable enough to leave the finite numbers stops with exit 1 and says when.
+TEST(SimulateCli, ADivergedRunExitsOneSayingWhen) {
+  const std::string json_path = TempPath("diverged.json");
+  std::filesystem::remove(json_path);
+  const CommandResult run =
+      Simulate("--controller pid --set pid.kp=1e308 --current-limit 1e308 --json " + json_path);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.output.rfind("error: diverged at t = ", 0), 0u) << run.output;
+  EXPECT_NE(run.output.find(" s: the motor torque is not finite"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(json_path));
 }
 
 TEST(SimulateCli, SeedChangesOnlyNoisyRuns) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "test_support.h"
 
 namespace frictune {
@@ -91,9 +93,118 @@ TEST(CsvReader, RejectsAnEmptyCell) {
   EXPECT_EQ(ErrorOf("speed,torque\n1,\n"), "run3.csv:2:2: empty cell in column 'torque'");
 }
 
-TEST(CsvReader, RejectsARaggedRow) {
-  EXPECT_EQ(ErrorOf("speed,torque\n1,2\n3,4,5\n"), "run3.csv:3: row has 3 cells, the header has 2");
-  EXPECT_EQ(ErrorOf("speed,torque\n1\n"), "run3.csv:2: row has 1 cells, the header has 2");
+// The column is the first field the header does not have, or the first one missing.
+TEST(CsvReader, RejectsARaggedRowCountingItsFields) {
+  EXPECT_EQ(ErrorOf("speed,torque\n1,2\n3,4,5\n"), "run3.csv:3:3: row has 3 fields, the header has 2");
+  EXPECT_EQ(ErrorOf("speed,torque\n1\n"), "run3.csv:2:2: row has 1 fields, the header has 2");
+}
+
+TEST(CsvReader, ReadsEveryLineEnding) {
+  for (const char* text : {"speed,torque\n1,2\n-3,-4\n", "speed,torque\r\n1,2\r\n-3,-4\r\n",
+                           "speed,torque\r1,2\r-3,-4", "speed,torque\n1,2\r\n-3,-4"}) {
+    const Measurements data = Parse(text);
+    ASSERT_EQ(data.size(), 2u) << text;
+    EXPECT_EQ(data.torque, (std::vector<double>{2.0, -4.0})) << text;
+    EXPECT_EQ(data.line, (std::vector<int>{2, 3})) << text;
+  }
+}
+
+TEST(CsvReader, ReadsQuotedCellsAndHeaders) {
+  const Measurements data =
+      Parse("\"speed\", \"torque\" ,\"note, with comma\"\n\"1.5\",2,\"3\"\n");
+  EXPECT_EQ(data.speed, std::vector<double>{1.5});
+  EXPECT_EQ(data.torque, std::vector<double>{2.0});
+  EXPECT_EQ(data.signals.at("note, with comma"), std::vector<double>{3.0});
+  EXPECT_EQ(ErrorOf("\"speed,torque\n1,2\n"),
+            "run3.csv:1:1: unterminated quote (a quoted cell must end with '\"' on the same line)");
+  EXPECT_EQ(ErrorOf("\"speed\"x,torque\n1,2\n"),
+            "run3.csv:1:1: text 'x' after the closing quote of a cell");
+}
+
+TEST(CsvReader, IgnoresTrailingCommas) {
+  const Measurements data = Parse("speed,torque,\n1,2,\n-3,-4\n-5,-6,,\n");
+  EXPECT_EQ(data.torque, (std::vector<double>{2.0, -4.0, -6.0}));
+  EXPECT_TRUE(data.signals.empty());
+  // A trailing comma is not an empty value in a column the header names.
+  EXPECT_EQ(ErrorOf("speed,torque\n1,\n"), "run3.csv:2:2: empty cell in column 'torque'");
+}
+
+// As European spreadsheets export: ';' between fields, ',' as the decimal mark.
+TEST(CsvReader, ReadsSemicolonsWithDecimalCommasExactly) {
+  const Measurements data = Parse("speed;torque;temperature\n0,5;1,25;20\n-2;-3,5;21,5\n");
+  EXPECT_EQ(data.speed, (std::vector<double>{0.5, -2.0}));
+  EXPECT_EQ(data.torque, (std::vector<double>{1.25, -3.5}));
+  EXPECT_EQ(data.signals.at("temperature"), (std::vector<double>{20.0, 21.5}));
+  const Measurements points = Parse("speed;torque\n0.5;1.25\n");
+  EXPECT_EQ(points.torque, std::vector<double>{1.25});
+}
+
+// Where a number could be read two ways, the file is refused, never misread.
+TEST(CsvReader, RefusesAmbiguousDecimalMarksSayingWhatToChange) {
+  EXPECT_EQ(ErrorOf("speed;torque\n0,5;1,25\n1;1.5\n"),
+            "run3.csv:3:2: '1.5' has a decimal '.' while line 2 column 1 has a decimal ',': use "
+            "one decimal mark throughout the file");
+  EXPECT_EQ(ErrorOf("speed;torque\n1.234,5;1\n"),
+            "run3.csv:2:1: '1.234,5' has both ',' and '.'; thousands separators are not read: "
+            "write the number without them (e.g. 1234,5)");
+  EXPECT_EQ(ErrorOf("speed;torque\n1,2,3;1\n"), "run3.csv:2:1: '1,2,3' is not a number");
+}
+
+TEST(CsvReader, SaysWhenAFileLooksSemicolonSeparated) {
+  const std::string message = ErrorOf("speed,torque\n0,5;1,25\n");
+  EXPECT_EQ(message.rfind("run3.csv:2:3: row has 3 fields, the header has 2; the row holds ';', "
+                          "so the file looks semicolon-separated",
+                          0),
+            0u)
+      << message;
+}
+
+// Friction opposes motion; a sweep whose torque mostly has the other sign is refused
+// rather than fitted as negative friction, and read with flip_sign.
+TEST(CsvReader, RefusesTheOppositeSignConventionAndReadsItFlipped) {
+  const std::string text = "speed,torque\n1,-2\n2,-3\n-1,2\n-2,3.5\n";
+  EXPECT_EQ(ErrorOf(text),
+            "run3.csv:2: 4 of 4 rows have a torque of the opposite sign to the speed, but "
+            "friction opposes motion: the file looks recorded with the opposite sign "
+            "convention; read it with the sign of the torque (or current) flipped (frictune: "
+            "--flip-sign)");
+  const Measurements flipped = ParseMeasurementsCsv(text, "run3.csv", Drive{}, nullptr, {true});
+  EXPECT_EQ(flipped.torque, (std::vector<double>{2.0, 3.0, -2.0, -3.5}));
+  // Flipping a file that was right is refused too.
+  try {
+    ParseMeasurementsCsv("speed,current\n1,2\n-1,-2\n", "run3.csv", Drive{}, nullptr, {true});
+    FAIL() << "no error";
+  } catch (const DataError& error) {
+    EXPECT_NE(std::string(error.what()).find("without --flip-sign"), std::string::npos);
+  }
+  // A minority of rows against the speed (noise near zero torque) is data, not a convention.
+  EXPECT_EQ(Parse("speed,torque\n1,-0.01\n2,3\n-1,-2\n").size(), 3u);
+}
+
+TEST(CsvReader, QuotesAHugeCellAsAShortExcerpt) {
+  const std::string cell(10'000'000, 'x');
+  const std::string message = ErrorOf("speed,torque\n1," + cell + "\n");
+  EXPECT_LT(message.size(), 120u);
+  EXPECT_EQ(message, "run3.csv:2:2: '" + std::string(40, 'x') +
+                         "... (10000000 characters)' is not a number");
+}
+
+// 200,000 columns used to take 40 s before the error (a quadratic duplicate check); the
+// message lists a few names and the count.
+TEST(CsvReader, AHeaderOfManyColumnsIsCheckedInLinearTime) {
+  std::string header;
+  for (int c = 0; c < 200'000; ++c) header += (c ? ",c" : "c") + std::to_string(c);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = ErrorOf(header + "\n");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_NE(message.find("missing required column 'speed' (the header has: c0, c1, c2"),
+            std::string::npos);
+  EXPECT_NE(message.find("... (200000 columns in all))"), std::string::npos);
+  EXPECT_LT(message.size(), 300u);
+  EXPECT_EQ(ErrorOf(header + ",c199999\n"),
+            "run3.csv:1:200001: duplicate column 'c199999' (also column 200000)");
 }
 
 TEST(CsvReader, RejectsAnEmptyFileAndAFileOfComments) {

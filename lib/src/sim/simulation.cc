@@ -42,7 +42,8 @@ NominalModel MakeNominalModel(const SimulationConfig& config) {
   RequireAtLeast("controller.nominal_payload", config.nominal_payload, 0.0);
   nominal.payload = config.nominal_payload;
   const std::string& compensation = config.friction_compensation;
-  const std::string model = compensation == "model" ? config.friction_model
+  const std::string model = compensation == "model" || compensation == "on"
+                                ? config.friction_model
                             : compensation == "off" ? "none"
                                                     : compensation;
   return NominalModel(Manipulator(nominal, config.drive, config.equilibrator,

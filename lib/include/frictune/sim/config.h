@@ -41,7 +41,7 @@ struct SimulationConfig {
                                          // drive.current_limit
   // friction.model: "paper-table2", "none" or an identify JSON (its params); the plant's.
   std::string friction_model = "paper-table2";
-  // friction.compensation: "model" (the plant's model), "off", or an identify JSON.
+  // friction.compensation: "model" or "on" (the plant's model), "off", or an identify JSON.
   std::string friction_compensation = "model";
   double zero_speed_band = 0.005;        // friction.zero_speed_band [rad/s], > 0
   std::string controller = "anftsm";     // controller.kind: anftsm | smc | tsm | ntsm | pid
