@@ -26,3 +26,8 @@ add_subdirectory(apps)
 gtest_discover_tests(frictune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_subdirectory(install)
+
+add_test(NAME Scripts.SetupWithoutSudoListsThePackages
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_without_sudo_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/setup)
+set_tests_properties(Scripts.SetupWithoutSudoListsThePackages PROPERTIES PASS_REGULAR_EXPRESSION "PASS")

@@ -99,5 +99,28 @@ TEST(Config, OverridesAndFilesRejectUnknownKeysAndWrongTypes) {
   EXPECT_THROW(ApplyConfigJson(wrong, "my.json", &config), std::invalid_argument);
 }
 
+// Found by fuzzing (fuzz/corpus/command_line/regression_set_switching_not_utf8): a value
+// that is not UTF-8 made the message's JSON dump throw a JSON error instead of the
+// std::invalid_argument of a bad value, and a string setting kept it, so writing the
+// configuration as JSON threw later.
+TEST(Config, AValueThatIsNotUtf8IsRefusedAsABadValue) {
+  SimulationConfig config;
+  try {
+    ApplyConfigOverride("tsm.switching=\x90\x90sgn", &config);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("tsm.switching must be sat or sgn", 0), 0u);
+  }
+  try {
+    ApplyConfigOverride("friction.model=fit\xff.json", &config);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(),
+                 "friction.model must be UTF-8 text, while \"fit\xEF\xBF\xBD.json\" was given");
+  }
+  EXPECT_EQ(config.friction_model, "paper-table2");
+  ConfigToJson(config).dump();  // and what is kept can be written
+}
+
 }  // namespace
 }  // namespace frictune

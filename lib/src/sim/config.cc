@@ -22,9 +22,15 @@ ConfigField* FindField(std::vector<ConfigField>& fields, const std::string& key)
   throw std::invalid_argument(key + " must be " + expected + ", while " + seen + " was given");
 }
 
+// The value as JSON text for a message; bytes that are not UTF-8 are shown as U+FFFD
+// (a plain dump throws on them).
+std::string Show(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 void Assign(const ConfigField& field, const nlohmann::json& value) {
   const std::string& key = field.key;
-  const std::string seen = value.dump();
+  const std::string seen = Show(value);
   std::visit(
       [&](auto* target) {
         using T = std::remove_pointer_t<decltype(target)>;
@@ -42,6 +48,10 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
           *target = value.get<T>();
         } else if constexpr (std::is_same_v<T, std::string>) {
           if (!value.is_string()) RejectType(key, "a string", seen);
+          // The configuration is written back as JSON, which holds only UTF-8.
+          if (seen != value.dump(-1, ' ', false, nlohmann::json::error_handler_t::ignore)) {
+            RejectType(key, "UTF-8 text", seen);
+          }
           *target = value.get<std::string>();
         } else {
           if (!value.is_string()) RejectType(key, "sat or sgn", seen);
