@@ -28,11 +28,12 @@ add_library(frictune_parsers STATIC
   ${lib}/src/data/synthetic.cc
   ${lib}/src/friction/stribeck.cc
   ${lib}/src/identify/bounds.cc
+  ${lib}/src/report/fit_json.cc
   ${lib}/src/sim/config.cc)
 target_include_directories(frictune_parsers PUBLIC ${lib}/include)
 target_link_libraries(frictune_parsers PUBLIC nlohmann_json::nlohmann_json)
 
-foreach(name csv_reader sim_config command_line)
+foreach(name csv_reader sim_config command_line fit_json)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)
   target_link_libraries(fuzz_${name} PRIVATE frictune_parsers)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
