@@ -40,9 +40,11 @@ int RunGenerate(const GenerateOptions& options) {
     origin << (i ? ", " : " (") << StribeckParameters::Names()[i] << " = " << params[i];
   }
   comments.push_back(origin.str() + ")");
+  // Without noise the seed changes nothing, so it is not recorded.
+  const bool noisy = options.noise_sd > 0.0;
   std::ostringstream settings;
-  settings << "speeds " << options.speeds << ", torque noise sd " << options.noise_sd
-           << " N*m, seed " << options.seed;
+  settings << "speeds " << options.speeds << ", torque noise sd " << options.noise_sd << " N*m";
+  if (noisy) settings << ", seed " << options.seed;
   if (options.column == "current") {
     options.drive.Validate();
     const double per_ampere = options.drive.TorquePerAmpere();
@@ -60,10 +62,10 @@ int RunGenerate(const GenerateOptions& options) {
     for (int i = 0; i < StribeckParameters::kSize; ++i) {
       params_json[StribeckParameters::Names()[i]] = params[i];
     }
-    const nlohmann::json json = {{"output", options.output_path}, {"rows", data.size()},
-                                 {"params", params_json},         {"noise", options.noise_sd},
-                                 {"speeds", options.speeds},      {"seed", options.seed},
-                                 {"column", options.column}};
+    nlohmann::json json = {{"output", options.output_path}, {"rows", data.size()},
+                           {"params", params_json},         {"noise", options.noise_sd},
+                           {"speeds", options.speeds},      {"column", options.column}};
+    if (noisy) json["seed"] = options.seed;
     WriteFileAtomically(options.json_path, json.dump(2) + "\n");
   }
   return 0;
@@ -101,7 +103,19 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
   command->add_option("-o,--output", options->output_path, "Output CSV")->required();
   command->add_option("--json", options->json_path,
                       "Also write what was generated (parameters, speeds, noise, seed) as JSON");
-  command->callback([options, runner] { *runner = [options] { return RunGenerate(*options); }; });
+  command->callback([command, options, runner] {
+    if (command->get_option("--seed")->count() > 0 && options->noise_sd == 0.0) {
+      std::cerr << "warning: --seed changes only noisy sweeps (--noise > 0): ignored\n";
+    }
+    if (options->column != "current") {
+      for (const char* drive : {"--gear-ratio", "--efficiency", "--torque-constant"}) {
+        if (command->get_option(drive)->count() > 0) {
+          std::cerr << "warning: " << drive << " applies to --column current: ignored\n";
+        }
+      }
+    }
+    *runner = [options] { return RunGenerate(*options); };
+  });
 }
 
 }  // namespace frictune::cli

@@ -102,12 +102,34 @@ SimulationResult SimulateReportingUsage(const SimulationConfig& config,
   }
 }
 
+// Flags that the configuration makes irrelevant are warned about, not silently ignored.
+void WarnInapplicable(const SimulationConfig& config,
+                      const std::vector<CommandLineSetting>& settings) {
+  auto given = [&settings](const std::string& option) {
+    for (const auto& setting : settings) {
+      if (setting.option == option) return true;
+    }
+    return false;
+  };
+  const bool noisy = config.disturbance.kind == "noise" || config.disturbance.kind == "sum" ||
+                     config.sensor.kind == "encoder";
+  if (given("--seed") && !noisy) {
+    std::cerr << "warning: --seed changes only runs with noise (--disturbance noise or sum, "
+                 "--sensor encoder): ignored\n";
+  }
+  if (given("--switching") && config.controller == "pid") {
+    std::cerr << "warning: --switching applies to the sliding-mode controllers, not pid: "
+                 "ignored\n";
+  }
+}
+
 int RunSimulate(const SimulateOptions& options) {
   SimulationConfig config;
   if (!options.config_path.empty()) {
     ApplyConfigJson(ReadJsonFile(options.config_path), options.config_path, &config);
   }
   const std::vector<CommandLineSetting> settings = ApplyCommandLine(options, &config);
+  WarnInapplicable(config, settings);
   const SimulationResult result = SimulateReportingUsage(config, settings);
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));

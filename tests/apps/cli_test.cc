@@ -62,6 +62,26 @@ TEST_F(Cli, GenerateThenIdentifyRecoversTheParametersAndWritesJson) {
   EXPECT_LT(json.at("rms").get<double>(), 1e-2);
 }
 
+// Without noise the seed changes nothing: it is warned about and not recorded.
+TEST_F(Cli, GenerateWarnsAboutOptionsThatChangeNothing) {
+  const CommandResult run =
+      Frictune("generate --speeds 1,2 --seed 5 --gear-ratio 100 -o " + Path("t.csv") + " --json " +
+               Path("t.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: --seed changes only noisy sweeps"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("warning: --gear-ratio applies to --column current"), std::string::npos)
+      << run.output;
+  std::ifstream json_file(Path("t.json"));
+  EXPECT_FALSE(nlohmann::json::parse(json_file).contains("seed"));
+  std::ifstream csv(Path("t.csv"));
+  std::stringstream text;
+  text << csv.rdbuf();
+  EXPECT_EQ(text.str().find("seed"), std::string::npos) << text.str();
+  const CommandResult noisy = Frictune("generate --speeds 1,2 --noise 0.1 --seed 5 -o " + Path("n.csv"));
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  EXPECT_EQ(noisy.output.find("warning"), std::string::npos) << noisy.output;
+}
+
 TEST_F(Cli, GenerateWritesCurrentThroughTheDrive) {
   const CommandResult run = Frictune("generate --speeds 1,2 --column current -o " + Path("c.csv"));
   ASSERT_EQ(run.exit_code, 0) << run.output;

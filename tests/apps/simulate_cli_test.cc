@@ -105,6 +105,21 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
   std::filesystem::remove(bad_fit);
 }
 
+TEST(SimulateCli, FlagsThatDoNotApplyWarn) {
+  const CommandResult seed = Simulate("--duration 0.01 --seed 3");
+  ASSERT_EQ(seed.exit_code, 0) << seed.output;
+  EXPECT_NE(seed.output.find("warning: --seed changes only runs with noise"), std::string::npos)
+      << seed.output;
+  const CommandResult noisy = Simulate("--duration 0.01 --seed 3 --sensor encoder");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.output;
+  EXPECT_EQ(noisy.output.find("warning"), std::string::npos) << noisy.output;
+  const CommandResult pid = Simulate("--duration 0.01 --controller pid --switching sgn");
+  ASSERT_EQ(pid.exit_code, 0) << pid.output;
+  EXPECT_NE(pid.output.find("warning: --switching applies to the sliding-mode controllers"),
+            std::string::npos)
+      << pid.output;
+}
+
 // --set friction.compensation=on means what --compensation on means: the plant's model.
 TEST(SimulateCli, CompensationOnIsTheSameThroughTheFlagAndSet) {
   const CommandResult flag = Simulate("--duration 0.5 --compensation on");

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -13,6 +14,7 @@
 #include "frictune/sim/config.h"
 #include "frictune/sim/simulation.h"
 #include "frictune/sim/simulator.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {
@@ -68,7 +70,10 @@ SimulationConfig RandomConfig(std::mt19937_64& rng) {
 TEST(Divergence, EveryRunIsFiniteOrStopsSayingWhenItDiverged) {
   std::mt19937_64 rng(20261215);
   int finite = 0, diverged = 0, refused = 0;
-  for (int run = 0; run < 300; ++run) {
+  // The sanitizers slow numerical code a hundredfold: fewer runs there check memory
+  // safety, the optimised build checks the property over the full draw.
+  const int runs = testing::kSanitized ? 30 : 300;
+  for (int run = 0; run < runs; ++run) {
     const SimulationConfig config = RandomConfig(rng);
     const std::string label = "run " + std::to_string(run) + ": " + config.controller +
                               ", current limit " + std::to_string(config.control.current_limit);
@@ -103,10 +108,14 @@ TEST(Divergence, EveryRunIsFiniteOrStopsSayingWhenItDiverged) {
       ++refused;  // e.g. a substep too long for the stiction slope: refused before running
     }
   }
-  // The draw covers both outcomes, so the property is tested where it matters.
-  EXPECT_GT(finite, 50) << diverged << " diverged, " << refused << " refused";
-  EXPECT_GT(diverged, 5) << finite << " finite, " << refused << " refused";
-  EXPECT_LT(refused, 150) << finite << " finite, " << diverged << " diverged";
+  // The full draw covers both outcomes, so the property is tested where it matters.
+  if (!testing::kSanitized) {
+    EXPECT_GT(finite, 50) << diverged << " diverged, " << refused << " refused";
+    EXPECT_GT(diverged, 5) << finite << " finite, " << refused << " refused";
+    EXPECT_LT(refused, 150) << finite << " finite, " << diverged << " diverged";
+  }
+  std::cout << "[ counts   ] " << finite << " finite, " << diverged << " diverged, " << refused
+            << " refused\n";
 }
 
 // A gain so large that the first motor torque overflows to infinity stops the run at
