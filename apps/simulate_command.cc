@@ -86,9 +86,11 @@ std::vector<CommandLineSetting> ApplyCommandLine(const SimulateOptions& options,
 }
 
 // Runs the simulation. The library names a bad setting by its key at the start of the
-// message; when the command line set that key, the error is a usage error.
-SimulationResult SimulateReportingUsage(const SimulationConfig& config,
-                                        const std::vector<CommandLineSetting>& settings) {
+// message: when the command line set that key, the error is a usage error; otherwise the
+// value came from the configuration file (the defaults are valid), which is named.
+SimulationResult SimulateNamingTheSource(const SimulationConfig& config,
+                                         const std::vector<CommandLineSetting>& settings,
+                                         const std::string& config_path) {
   try {
     return Simulate(config);
   } catch (const std::invalid_argument& error) {
@@ -96,6 +98,12 @@ SimulationResult SimulateReportingUsage(const SimulationConfig& config,
     for (auto setting = settings.rbegin(); setting != settings.rend(); ++setting) {
       if (message.rfind(setting->key + " ", 0) == 0) {
         throw UsageError(Describe(*setting) + ": " + message);
+      }
+    }
+    SimulationConfig keys = config;
+    for (const ConfigField& field : ConfigFields(keys)) {
+      if (!config_path.empty() && message.rfind(field.key + " ", 0) == 0) {
+        throw std::invalid_argument(config_path + ": " + message);
       }
     }
     throw;
@@ -130,7 +138,7 @@ int RunSimulate(const SimulateOptions& options) {
   }
   const std::vector<CommandLineSetting> settings = ApplyCommandLine(options, &config);
   WarnInapplicable(config, settings);
-  const SimulationResult result = SimulateReportingUsage(config, settings);
+  const SimulationResult result = SimulateNamingTheSource(config, settings, options.config_path);
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));
   }

@@ -97,6 +97,14 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
     EXPECT_EQ(run.exit_code, 2) << c.arguments;
     EXPECT_EQ(run.output, c.message) << c.arguments;
   }
+  // The same value in a configuration file is bad file content: exit 1 naming the file.
+  const std::string config = TempPath("bad_config.json");
+  std::ofstream(config) << R"({"control": {"sample_time": 0}})";
+  const CommandResult in_file = Simulate("--config " + config + " --duration 0.01");
+  EXPECT_EQ(in_file.exit_code, 1);
+  EXPECT_EQ(in_file.output,
+            "error: " + config + ": control.sample_time must be > 0, while 0 was given\n");
+  std::filesystem::remove(config);
   const std::string bad_fit = TempPath("bad_fit.json");
   std::ofstream(bad_fit) << "{\"params\": 3}";
   const CommandResult file = Simulate("--friction " + bad_fit + " --duration 0.01");
