@@ -3,17 +3,46 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <stdexcept>
+
+#include "frictune/data/parse_number.h"
 
 namespace frictune::cli {
+
+namespace {
+
+// Checks one drive value while parsing, with Drive::Validate on a default drive that has
+// only this field changed, so a bad value is a usage error naming the option.
+CLI::Validator DriveCheck(double Drive::*field) {
+  return CLI::Validator(
+      [field](std::string& text) -> std::string {
+        Drive drive;
+        if (ParseNumber(text, &(drive.*field)) != NumberParse::kOk) {
+          return "'" + text + "' is not a finite number";
+        }
+        try {
+          drive.Validate();
+        } catch (const std::invalid_argument& error) {
+          return error.what();
+        }
+        return "";
+      },
+      "");
+}
+
+}  // namespace
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {
   command.add_option("--gear-ratio", drive->gear_ratio,
                      "Total transmission ratio i1 (torque = i1*eta1*kT*current)")
+      ->check(DriveCheck(&Drive::gear_ratio))
       ->capture_default_str();
   command.add_option("--efficiency", drive->efficiency, "Reducer efficiency eta1 in (0, 1]")
+      ->check(DriveCheck(&Drive::efficiency))
       ->capture_default_str();
   command.add_option("--torque-constant", drive->torque_constant,
                      "Motor torque constant kT [N*m/A]")
+      ->check(DriveCheck(&Drive::torque_constant))
       ->capture_default_str();
 }
 

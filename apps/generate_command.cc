@@ -93,6 +93,16 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
   command->add_option("--speeds", options->speeds,
                       "log:MIN:MAX:N or lin:MIN:MAX:N (N magnitudes and their negatives),\n"
                       "or a comma list of speeds [rad/s]")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              ParseSpeedSweep(text);
+            } catch (const std::invalid_argument& error) {
+              return error.what();
+            }
+            return "";
+          },
+          ""))
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Noise seed")->capture_default_str();
   command->add_option("--column", options->column,

@@ -153,6 +153,27 @@ TEST_F(Cli, BadBoundExitsTwoNamingOptionAndValue) {
   EXPECT_NE(name.output.find("unknown Stribeck parameter 'vs'"), std::string::npos) << name.output;
 }
 
+// Values checked by the library's own rules are still found while parsing: exit 2 naming
+// the option, before any file is read.
+TEST_F(Cli, BadDriveAndSpeedValuesExitTwoNamingTheOption) {
+  const CommandResult efficiency = Frictune("identify absent.csv --efficiency 1.5");
+  EXPECT_EQ(efficiency.exit_code, 2);
+  EXPECT_NE(efficiency.output.find("--efficiency: drive.efficiency (eta1) must be in [0, 1], "
+                                   "while 1.5 was given"),
+            std::string::npos)
+      << efficiency.output;
+  const CommandResult ratio = Frictune("compare absent.csv --gear-ratio abc");
+  EXPECT_EQ(ratio.exit_code, 2);
+  EXPECT_NE(ratio.output.find("--gear-ratio: 'abc' is not a finite number"), std::string::npos)
+      << ratio.output;
+  const CommandResult speeds = Frictune("generate --speeds log:1 -o " + Path("x.csv"));
+  EXPECT_EQ(speeds.exit_code, 2);
+  EXPECT_NE(speeds.output.find("--speeds: speeds 'log:1' must be of the form log:MIN:MAX:N"),
+            std::string::npos)
+      << speeds.output;
+  EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
+}
+
 // The default of 4 islands is one the user never chose: the message says so and what to
 // change.
 TEST_F(Cli, APopulationTooSmallForItsIslandsSaysWhatToChange) {
