@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <time.h>
+
+#include <algorithm>
 
 #include "test_support.h"
 
@@ -189,16 +191,42 @@ TEST(CsvReader, QuotesAHugeCellAsAShortExcerpt) {
                          "... (10000000 characters)' is not a number");
 }
 
-// 200,000 columns used to take 40 s before the error (a quadratic duplicate check); the
-// message lists a few names and the count.
-TEST(CsvReader, AHeaderOfManyColumnsIsCheckedInLinearTime) {
+std::string ManyColumns(int count) {
   std::string header;
-  for (int c = 0; c < 200'000; ++c) header += (c ? ",c" : "c") + std::to_string(c);
-  const auto start = std::chrono::steady_clock::now();
+  for (int c = 0; c < count; ++c) header += (c ? ",c" : "c") + std::to_string(c);
+  return header;
+}
+
+double ThreadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec + 1e-9 * now.tv_nsec;
+}
+
+// The least CPU time of three reads of `text` [s]: CPU time, since on a busy machine the
+// wall time of a longer read holds other processes' time slices.
+double SecondsToRefuse(const std::string& text) {
+  double best = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    const double start = ThreadCpuSeconds();
+    ErrorOf(text);
+    best = std::min(best, ThreadCpuSeconds() - start);
+  }
+  return best;
+}
+
+// A pairwise duplicate check is quadratic in the columns: three times the columns must
+// take about three times as long, not nine. Both sizes are far beyond the caches, which
+// would otherwise favour the smaller one. The message lists a few names and the count.
+TEST(CsvReader, AHeaderOfManyColumnsIsCheckedInLinearTime) {
+  const std::string header = ManyColumns(200'000);
+  const double small = SecondsToRefuse(header + "\n");
+  const double large = SecondsToRefuse(ManyColumns(600'000) + "\n");
+  EXPECT_LT(large / small, 6.0) << small << " s, " << large << " s";
+  if (!testing::kSanitized) {
+    EXPECT_LT(large, 5.0);
+  }
   const std::string message = ErrorOf(header + "\n");
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 5.0);
   EXPECT_NE(message.find("missing required column 'speed' (the header has: c0, c1, c2"),
             std::string::npos);
   EXPECT_NE(message.find("... (200000 columns in all))"), std::string::npos);
