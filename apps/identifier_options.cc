@@ -9,15 +9,16 @@
 namespace frictune::cli {
 namespace {
 
-// The option groups of the three configurable kinds of stage, and the prefix of a stage of
-// that kind in a method string.
+// The option groups of the three configurable kinds of stage, and how a stage of that
+// kind is written in a method string: the whole stage, or its prefix ("nlopt:LN_BOBYQA").
 struct StageGroup {
   const char* group;
   const char* stage;
+  bool prefix;
 };
-constexpr StageGroup kGa{"GA (ga)", "ga"};
-constexpr StageGroup kCeres{"Ceres (ceres)", "ceres"};
-constexpr StageGroup kNlopt{"NLopt (nlopt:ALGORITHM)", "nlopt:"};
+constexpr StageGroup kGa{"GA (ga)", "ga", false};
+constexpr StageGroup kCeres{"Ceres (ceres)", "ceres", false};
+constexpr StageGroup kNlopt{"NLopt (nlopt:ALGORITHM)", "nlopt:", true};
 
 std::vector<std::string> Stages(const std::string& method) {
   std::vector<std::string> stages;
@@ -31,9 +32,7 @@ std::vector<std::string> Stages(const std::string& method) {
 }
 
 bool IsStage(const std::string& stage, const StageGroup& kind) {
-  return kind.stage[std::char_traits<char>::length(kind.stage) - 1] == ':'
-             ? stage.rfind(kind.stage, 0) == 0
-             : stage == kind.stage;
+  return kind.prefix ? stage.rfind(kind.stage, 0) == 0 : stage == kind.stage;
 }
 
 bool AnyStage(const std::vector<std::string>& methods, const StageGroup& kind) {
