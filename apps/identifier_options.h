@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "frictune/data/csv_reader.h"
 #include "frictune/data/drive.h"
 #include "frictune/data/measurements.h"
 #include "command.h"
@@ -17,6 +18,7 @@ namespace frictune::cli {
 struct IdentifierSettings {
   std::string data_path;
   Drive drive;
+  CsvReadOptions csv;
   std::vector<std::string> bounds;  // NAME=LOWER:UPPER
   std::string effects;              // --add EFFECT[,EFFECT...]
   PipelineOptions pipeline;
@@ -24,9 +26,19 @@ struct IdentifierSettings {
   bool quiet = false;
 };
 
-// Adds DATA.csv, --add, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and
-// NLopt options.
+// Adds DATA.csv, --add, --bound, the drive, --flip-sign, --seed, --json, --quiet and the
+// GA, Ceres and NLopt options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
+
+// After parsing, for the methods chosen: a GA too small for its islands is a usage error
+// that says what to change (throws CLI::ValidationError naming --population), and each
+// option given for a kind of stage none of the methods has is a printed warning.
+void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& methods,
+                       const IdentifierSettings& settings);
+
+// Whether any method's result depends on --seed: a GA stage or a stochastic NLopt
+// algorithm (random starts or a random population). A deterministic method prints no seed.
+bool MethodsUseSeed(const std::vector<std::string>& methods);
 
 // Before a run: the NLopt seed follows --seed, and the GA reports its progress to
 // `progress` (which must outlive the run).
@@ -39,8 +51,8 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
 
 // Reads the data (printing its warnings), builds the model from --add and its search box
 // from the defaults and --bound, and warns about effects the data cannot determine (a
-// temperature effect on data at one temperature). Throws DataError or
-// std::invalid_argument.
+// temperature effect on data at one temperature). Throws DataError for the data,
+// UsageError naming a bad --add or --bound.
 struct LoadedProblem {
   Measurements data;
   FrictionModel model;

@@ -1,5 +1,6 @@
 #include "frictune/sim/config.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -23,14 +24,24 @@ ConfigField* FindField(std::vector<ConfigField>& fields, const std::string& key)
   throw std::invalid_argument(key + " must be " + expected + ", while " + seen + " was given");
 }
 
+// The value as JSON text for a message; bytes that are not UTF-8 are shown as U+FFFD
+// (a plain dump throws on them).
+std::string Show(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 void Assign(const ConfigField& field, const nlohmann::json& value) {
   const std::string& key = field.key;
-  const std::string seen = value.dump();
+  const std::string seen = Show(value);
   std::visit(
       [&](auto* target) {
         using T = std::remove_pointer_t<decltype(target)>;
         if constexpr (std::is_same_v<T, double>) {
           if (!value.is_number()) RejectType(key, "a number", seen);
+          // A JSON text has no NaN, but a document built in code may hold one.
+          if (!std::isfinite(value.get<double>())) {
+            RejectType(key, "a finite number", "NaN or infinity");
+          }
           *target = value.get<double>();
         } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
           if (!value.is_number_integer() || (std::is_same_v<T, std::uint64_t> && value.get<long long>() < 0)) {
@@ -39,6 +50,10 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
           *target = value.get<T>();
         } else if constexpr (std::is_same_v<T, std::string>) {
           if (!value.is_string()) RejectType(key, "a string", seen);
+          // The configuration is written back as JSON, which holds only UTF-8.
+          if (seen != value.dump(-1, ' ', false, nlohmann::json::error_handler_t::ignore)) {
+            RejectType(key, "UTF-8 text", seen);
+          }
           *target = value.get<std::string>();
         } else {
           if (!value.is_string()) RejectType(key, "sat or sgn", seen);
@@ -48,8 +63,8 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
       field.target);
 }
 
-// Text from the command line: numbers parsed in full (so "nan" and "1e400" reach the
-// range checks and are rejected there with the value), everything else as a string.
+// Text from the command line: numbers parsed in full, "nan" and "1e400" refused with the
+// text as typed, everything else as a string.
 nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& text) {
   if (std::holds_alternative<std::string*>(field.target) ||
       std::holds_alternative<Kind*>(field.target)) {
@@ -58,6 +73,7 @@ nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& t
   char* end = nullptr;
   const double number = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') RejectType(field.key, "a number", "'" + text + "'");
+  if (!std::isfinite(number)) RejectType(field.key, "a finite number", "'" + text + "'");
   if (std::holds_alternative<double*>(field.target)) return number;
   const long long integer = std::strtoll(text.c_str(), &end, 10);
   if (*end != '\0') RejectType(field.key, "an integer", "'" + text + "'");

@@ -42,8 +42,8 @@ struct SimulationConfig {
   // friction.model: "paper-table2", "none" or an identify JSON (its model and params,
   // effects included); the plant's.
   std::string friction_model = "paper-table2";
-  // friction.compensation: "model" (the plant's model), "off" (or "on" for "model"), or
-  // an identify JSON: the controller may compensate with another model than the plant's.
+  // friction.compensation: "model" or "on" (the plant's model), "off", or an identify
+  // JSON: the controller may compensate with another model than the plant's.
   std::string friction_compensation = "model";
   double zero_speed_band = 0.005;        // friction.zero_speed_band [rad/s], > 0
   double friction_temperature = 25.0;    // friction.temperature: the gearbox's [degC]
