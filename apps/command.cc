@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 
 namespace frictune::cli {
@@ -15,6 +16,12 @@ void AddDriveOptions(CLI::App& command, Drive* drive) {
   command.add_option("--torque-constant", drive->torque_constant,
                      "Motor torque constant kT [N*m/A]")
       ->capture_default_str();
+}
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
 }
 
 void PrintWarnings(const std::vector<std::string>& warnings) {

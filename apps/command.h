@@ -1,6 +1,8 @@
 #pragma once
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,9 +17,13 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner);
 void AddCompareCommand(CLI::App& app, Runner* runner);
 void AddGenerateCommand(CLI::App& app, Runner* runner);
 void AddSimulateCommand(CLI::App& app, Runner* runner);
+void AddTuneCommand(CLI::App& app, Runner* runner);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);
+
+// One number through a printf format, e.g. Format("%.3f s", 1.5).
+std::string Format(const char* format, double value);
 
 // Prints warnings to stderr, one "warning: ..." line each.
 void PrintWarnings(const std::vector<std::string>& warnings);

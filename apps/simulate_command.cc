@@ -24,12 +24,6 @@ struct SimulateOptions {
   std::string csv_path;
 };
 
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 void PrintMetrics(const SimulationConfig& config, const SimulationResult& result) {
   const Metrics& m = result.metrics;
   std::cout << "controller " << config.controller << ", payload " << config.plant.payload

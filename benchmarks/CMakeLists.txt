@@ -8,6 +8,7 @@ function(frictune_add_benchmark name)
 endfunction()
 
 frictune_add_benchmark(simulate_benchmark simulate_benchmark.cc)
+frictune_add_benchmark(tune_benchmark tune_benchmark.cc)
 frictune_add_benchmark(identify_methods_benchmark identify_methods_benchmark.cc)
 
 frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)

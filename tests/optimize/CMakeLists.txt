@@ -1,1 +1,1 @@
-target_sources(frictune_tests PRIVATE genetic_algorithm_test.cc)
+target_sources(frictune_tests PRIVATE genetic_algorithm_test.cc nlopt_minimizer_test.cc)

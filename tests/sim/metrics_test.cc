@@ -44,6 +44,21 @@ TEST(Metrics, ConvergenceIsEmptyWhenTheLastSampleIsOutside) {
   EXPECT_FALSE(ComputeMetrics(trajectory, MetricsSettings{}).convergence_time.has_value());
 }
 
+TEST(Metrics, ConvergenceIsTheStartOfTheLastStretchInside) {
+  // Inside from 1.0 s, out again at 2.0 s, back in from 2.1 s: the first entry does not count.
+  Trajectory trajectory = Steps();
+  trajectory[20].error = 0.1;
+  const Metrics m = ComputeMetrics(trajectory, MetricsSettings{});
+  ASSERT_TRUE(m.convergence_time.has_value());
+  EXPECT_NEAR(*m.convergence_time, 2.1, 1e-12);
+}
+
+TEST(Metrics, TheAccumulatorNeedsTwoSamples) {
+  MetricsAccumulator accumulator{MetricsSettings{}};
+  accumulator.Add(Steps().front());
+  EXPECT_THROW(accumulator.Result(), std::invalid_argument);
+}
+
 TEST(Metrics, RejectsAZeroTolerance) {
   MetricsSettings settings;
   settings.tolerance = 0.0;

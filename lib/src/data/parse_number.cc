@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace frictune {
 
@@ -16,6 +17,14 @@ NumberParse ParseNumber(std::string_view text, double* value) {
   if (!std::isfinite(parsed)) return NumberParse::kNotFinite;
   *value = parsed;
   return NumberParse::kOk;
+}
+
+std::vector<std::string> SplitText(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator)) parts.push_back(part);
+  return parts;
 }
 
 }  // namespace frictune

@@ -20,14 +20,6 @@ double ParseSpeed(const std::string& text, const std::string& specification) {
   return value;
 }
 
-std::vector<std::string> Split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, separator)) parts.push_back(part);
-  return parts;
-}
-
 }  // namespace
 
 std::vector<double> ParseSpeedSweep(const std::string& specification) {
@@ -35,7 +27,7 @@ std::vector<double> ParseSpeedSweep(const std::string& specification) {
   const bool log = specification.rfind("log:", 0) == 0;
   const bool lin = specification.rfind("lin:", 0) == 0;
   if (log || lin) {
-    const auto parts = Split(specification.substr(4), ':');
+    const auto parts = SplitText(specification.substr(4), ':');
     if (parts.size() != 3) {
       throw std::invalid_argument("speeds '" + specification +
                                   "' must be of the form log:MIN:MAX:N or lin:MIN:MAX:N");
@@ -57,7 +49,7 @@ std::vector<double> ParseSpeedSweep(const std::string& specification) {
       speeds.push_back(-magnitude);
     }
   } else {
-    for (const auto& part : Split(specification, ',')) {
+    for (const auto& part : SplitText(specification, ',')) {
       const double speed = ParseSpeed(part, specification);
       if (speed == 0.0) {
         throw std::invalid_argument("speeds '" + specification +

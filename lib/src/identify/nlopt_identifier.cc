@@ -1,131 +1,51 @@
 #include "frictune/identify/nlopt_identifier.h"
 
-#include <nlopt.h>
-
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <memory>
-#include <sstream>
-#include <stdexcept>
 #include <vector>
 
 #include "frictune/identify/initial_guess.h"
 #include "frictune/identify/objective.h"
 #include "frictune/identify/stribeck_derivatives.h"
+#include "frictune/optimize/nlopt_minimizer.h"
 
 namespace frictune {
 namespace {
 
-nlopt_algorithm AlgorithmFromName(const std::string& name) {
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
-  if (static_cast<int>(algorithm) < 0 || algorithm >= NLOPT_NUM_ALGORITHMS) {
-    throw std::invalid_argument("unknown NLopt algorithm '" + name +
-                                "' (NLopt's names, e.g. LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, "
-                                "LD_LBFGS, LD_SLSQP, GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, "
-                                "G_MLSL_LDS)");
-  }
-  return algorithm;
+NloptMinimizer::Options MinimizerOptions(const NloptIdentifier::Options& options) {
+  NloptMinimizer::Options m;
+  m.algorithm = options.algorithm;
+  m.local_algorithm = options.local_algorithm;
+  m.max_evaluations = options.max_evaluations;
+  m.relative_x_tolerance = options.relative_x_tolerance;
+  m.relative_f_tolerance = options.relative_f_tolerance;
+  m.max_seconds = options.max_seconds;
+  m.seed = options.seed;
+  return m;
 }
 
-bool NeedsLocalOptimizer(const std::string& name) {
-  return name.rfind("G_MLSL", 0) == 0 || name.rfind("AUGLAG", 0) == 0 ||
-         name.rfind("GD_MLSL", 0) == 0 || name.rfind("GN_MLSL", 0) == 0;
-}
+// The cost as the minimiser sees it: u holds the free parameters, with each Stribeck
+// speed as log(vs).
+struct Encoding {
+  StribeckParameters start;  // the full parameter vector, fixed entries as started
+  std::vector<int> free;     // index into `start` of each u
 
-struct OptDeleter {
-  void operator()(nlopt_opt opt) const { nlopt_destroy(opt); }
-};
-using Opt = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
-
-// The cost as NLopt sees it: u holds the free parameters, with each Stribeck speed as
-// log(vs). Anything thrown inside is caught here, recorded and turned into a forced
-// stop, because an exception must not unwind through NLopt's C frames.
-struct Callback {
-  const StribeckObjective* objective = nullptr;
-  const StribeckDerivatives* derivatives = nullptr;
-  StribeckParameters point;   // the full parameter vector, fixed entries as started
-  std::vector<int> free;      // index into `point` of each u
-  nlopt_opt opt = nullptr;    // the optimiser running, to stop it
-  std::int64_t evaluations = 0;
-  std::exception_ptr error;
-
-  void Decode(const double* u) {
+  StribeckParameters Decode(const double* u) const {
+    StribeckParameters point = start;
     for (std::size_t k = 0; k < free.size(); ++k) {
       const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
       point[free[k]] = log ? std::exp(u[k]) : u[k];
     }
-  }
-
-  double Evaluate(unsigned n, const double* u, double* gradient) {
-    ++evaluations;
-    Decode(u);
-    if (!gradient) return objective->Cost(point.data());
-    double full[StribeckParameters::kSize];
-    const double cost = derivatives->CostAndGradient(point.data(), full);
-    for (unsigned k = 0; k < n; ++k) {
-      // Chain rule through vs = exp(u).
-      const bool log = StribeckParameters::IsStribeckSpeed(free[k]);
-      gradient[k] = full[free[k]] * (log ? point[free[k]] : 1.0);
-    }
-    return cost;
-  }
-
-  static double Function(unsigned n, const double* u, double* gradient, void* data) {
-    auto* self = static_cast<Callback*>(data);
-    try {
-      return self->Evaluate(n, u, gradient);
-    } catch (...) {
-      self->error = std::current_exception();
-      nlopt_force_stop(self->opt);
-      return HUGE_VAL;
-    }
+    return point;
   }
 };
 
-void Check(nlopt_result result, nlopt_opt opt, const char* what) {
-  if (result < 0) {
-    const char* reason = nlopt_get_errmsg(opt);
-    throw std::invalid_argument(std::string("NLopt rejected ") + what + ": " +
-                                (reason ? reason : nlopt_result_to_string(result)));
-  }
-}
-
-bool IsLocal(const std::string& name) {
-  return name.rfind("LN_", 0) == 0 || name.rfind("LD_", 0) == 0;
-}
-
-// The budget applies to every algorithm; the tolerances only to local ones, because a
-// global algorithm (DIRECT, CRS, ISRES, ...) stalling for a while is no sign of an optimum.
-void SetStopping(nlopt_opt opt, const std::string& name, const NloptIdentifier::Options& options) {
-  Check(nlopt_set_maxeval(opt, static_cast<int>(options.max_evaluations)), opt,
-        "the evaluation budget");
-  if (options.max_seconds > 0.0) {
-    Check(nlopt_set_maxtime(opt, options.max_seconds), opt, "the time budget");
-  }
-  if (!IsLocal(name)) return;
-  Check(nlopt_set_xtol_rel(opt, options.relative_x_tolerance), opt, "xtol_rel");
-  Check(nlopt_set_ftol_rel(opt, options.relative_f_tolerance), opt, "ftol_rel");
-}
-
 }  // namespace
 
-bool IsNloptAlgorithm(const std::string& name) {
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
-  return static_cast<int>(algorithm) >= 0 && algorithm < NLOPT_NUM_ALGORITHMS;
-}
+bool IsNloptAlgorithm(const std::string& name) { return NloptMinimizer::IsAlgorithm(name); }
 
 NloptIdentifier::NloptIdentifier(Options options) : options_(std::move(options)) {
-  AlgorithmFromName(options_.algorithm);
-  if (NeedsLocalOptimizer(options_.algorithm)) AlgorithmFromName(options_.local_algorithm);
-  if (options_.max_evaluations < 1 || options_.max_evaluations > 2000000000) {
-    throw std::invalid_argument("nlopt max_evaluations must be in [1, 2e9], while a value of " +
-                                std::to_string(options_.max_evaluations) + " was detected");
-  }
-  if (!(options_.relative_x_tolerance >= 0.0) || !(options_.relative_f_tolerance >= 0.0) ||
-      !(options_.max_seconds >= 0.0)) {
-    throw std::invalid_argument("nlopt tolerances and max_seconds must be >= 0");
-  }
+  NloptMinimizer{MinimizerOptions(options_)};  // checks the settings
 }
 
 Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
@@ -135,60 +55,56 @@ Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
   const StribeckDerivatives derivatives(data);
   const auto started = std::chrono::steady_clock::now();
 
-  Callback callback;
-  callback.objective = &objective;
-  callback.derivatives = &derivatives;
-  callback.point = problem.start ? ClampToBounds(*problem.start, problem.bounds)
+  Encoding encoding;
+  encoding.start = problem.start ? ClampToBounds(*problem.start, problem.bounds)
                                  : DataDerivedGuess(data, problem.bounds);
   for (int i = 0; i < StribeckParameters::kSize; ++i) {
-    if (i < 4 ? objective.HasPositive() : objective.HasNegative()) callback.free.push_back(i);
+    if (i < 4 ? objective.HasPositive() : objective.HasNegative()) encoding.free.push_back(i);
   }
-  const unsigned n = static_cast<unsigned>(callback.free.size());
-  std::vector<double> lower(n), upper(n), u(n);
-  for (unsigned k = 0; k < n; ++k) {
-    const int i = callback.free[k];
+  const std::size_t n = encoding.free.size();
+  BoxProblem box;
+  box.lower.resize(n);
+  box.upper.resize(n);
+  std::vector<double> u(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int i = encoding.free[k];
     const bool log = StribeckParameters::IsStribeckSpeed(i);
-    lower[k] = log ? std::log(problem.bounds.lower[i]) : problem.bounds.lower[i];
-    upper[k] = log ? std::log(problem.bounds.upper[i]) : problem.bounds.upper[i];
-    u[k] = log ? std::log(callback.point[i]) : callback.point[i];
-    u[k] = std::min(std::max(u[k], lower[k]), upper[k]);
+    box.lower[k] = log ? std::log(problem.bounds.lower[i]) : problem.bounds.lower[i];
+    box.upper[k] = log ? std::log(problem.bounds.upper[i]) : problem.bounds.upper[i];
+    u[k] = log ? std::log(encoding.start[i]) : encoding.start[i];
   }
-  const double initial_cost = objective.Cost(callback.point.data());
+  box.cost = [&](const double* x) { return objective.Cost(encoding.Decode(x).data()); };
+  const auto cost_and_gradient = [&](const double* x, double* gradient) {
+    const StribeckParameters point = encoding.Decode(x);
+    double full[StribeckParameters::kSize];
+    const double cost = derivatives.CostAndGradient(point.data(), full);
+    for (std::size_t k = 0; k < n; ++k) {
+      // Chain rule through vs = exp(u).
+      const bool log = StribeckParameters::IsStribeckSpeed(encoding.free[k]);
+      gradient[k] = full[encoding.free[k]] * (log ? point[encoding.free[k]] : 1.0);
+    }
+    return cost;
+  };
+  const double initial_cost = objective.Cost(encoding.start.data());
 
-  Opt opt(nlopt_create(AlgorithmFromName(options_.algorithm), n));
-  Opt local;
-  callback.opt = opt.get();
-  nlopt_srand(options_.seed);
-  Check(nlopt_set_lower_bounds(opt.get(), lower.data()), opt.get(), "the lower bounds");
-  Check(nlopt_set_upper_bounds(opt.get(), upper.data()), opt.get(), "the upper bounds");
-  Check(nlopt_set_min_objective(opt.get(), &Callback::Function, &callback), opt.get(),
-        "the objective");
-  SetStopping(opt.get(), options_.algorithm, options_);
-  if (NeedsLocalOptimizer(options_.algorithm)) {
-    local.reset(nlopt_create(AlgorithmFromName(options_.local_algorithm), n));
-    SetStopping(local.get(), options_.local_algorithm, options_);
-    Check(nlopt_set_local_optimizer(opt.get(), local.get()), opt.get(), "the local optimizer");
-  }
-
-  double cost = 0.0;
-  const nlopt_result result = nlopt_optimize(opt.get(), u.data(), &cost);
-  if (callback.error) std::rethrow_exception(callback.error);
-  if (result == NLOPT_INVALID_ARGS) Check(result, opt.get(), options_.algorithm.c_str());
+  const NloptMinimizer minimizer(MinimizerOptions(options_));
+  const NloptMinimizer::Result result = minimizer.Minimize(box, u, cost_and_gradient);
 
   Fit fit;
   fit.method = Name();
-  callback.Decode(u.data());
-  fit.params = callback.point;
+  fit.params = encoding.Decode(result.x.data());
   fit.bounds = problem.bounds;
   FitStage stage;
   stage.method = Name();
-  stage.termination = nlopt_result_to_string(result);
-  if (NeedsLocalOptimizer(options_.algorithm)) stage.message = "local " + options_.local_algorithm;
-  stage.evaluations = callback.evaluations;
+  stage.termination = result.termination;
+  if (NloptMinimizer::NeedsLocalAlgorithm(options_.algorithm)) {
+    stage.message = "local " + options_.local_algorithm;
+  }
+  stage.evaluations = result.evaluations;
   stage.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   stage.initial_cost = initial_cost;
-  if (result < 0) fit.notes.push_back("NLopt stopped with " + stage.termination);
+  if (result.failed) fit.notes.push_back("NLopt stopped with " + stage.termination);
   ScoreFit(data, &fit);
   stage.final_cost = fit.cost;
   RecordStage(stage, &fit);

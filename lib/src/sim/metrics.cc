@@ -8,39 +8,53 @@
 
 namespace frictune {
 
-Metrics ComputeMetrics(const Trajectory& trajectory, const MetricsSettings& settings) {
+MetricsAccumulator::MetricsAccumulator(const MetricsSettings& settings) : settings_(settings) {
   RequireAbove("metrics.tolerance", settings.tolerance, 0.0);
   RequireAtLeast("metrics.steady_start", settings.steady_start, 0.0);
-  if (trajectory.size() < 2) throw std::invalid_argument("a trajectory needs two samples");
+}
 
-  Metrics metrics;
-  // Walk backwards: the convergence time is the sample after the last one outside.
-  std::size_t settled = trajectory.size();
-  while (settled > 0 && std::abs(trajectory[settled - 1].error) <= settings.tolerance) --settled;
-  if (settled < trajectory.size()) metrics.convergence_time = trajectory[settled].time;
-
-  double steady_sum = 0.0, steady_time = 0.0, variation = 0.0;
-  for (std::size_t i = 1; i < trajectory.size(); ++i) {
-    const TrajectorySample& a = trajectory[i - 1];
-    const TrajectorySample& b = trajectory[i];
+void MetricsAccumulator::Add(const TrajectorySample& b) {
+  // The convergence time is the start of the last stretch of samples inside the band.
+  if (std::abs(b.error) <= settings_.tolerance) {
+    if (!inside_) inside_since_ = b.time;
+    inside_ = true;
+  } else {
+    inside_ = false;
+  }
+  metrics_.max_abs_current = std::max(metrics_.max_abs_current, std::abs(b.current));
+  if (samples_ == 0) {
+    start_time_ = b.time;
+  } else {
+    const TrajectorySample& a = previous_;
     const double dt = b.time - a.time;
-    metrics.iae += 0.5 * dt * (std::abs(a.error) + std::abs(b.error));
-    metrics.ise += 0.5 * dt * (a.error * a.error + b.error * b.error);
-    metrics.itae += 0.5 * dt * (a.time * std::abs(a.error) + b.time * std::abs(b.error));
-    if (a.time >= settings.steady_start) {
-      steady_sum += 0.5 * dt * (a.error * a.error + b.error * b.error);
-      steady_time += dt;
+    metrics_.iae += 0.5 * dt * (std::abs(a.error) + std::abs(b.error));
+    metrics_.ise += 0.5 * dt * (a.error * a.error + b.error * b.error);
+    metrics_.itae += 0.5 * dt * (a.time * std::abs(a.error) + b.time * std::abs(b.error));
+    if (a.time >= settings_.steady_start) {
+      steady_sum_ += 0.5 * dt * (a.error * a.error + b.error * b.error);
+      steady_time_ += dt;
     }
-    variation += std::abs(b.current - a.current);
+    variation_ += std::abs(b.current - a.current);
   }
-  for (const TrajectorySample& p : trajectory) {
-    metrics.max_abs_current = std::max(metrics.max_abs_current, std::abs(p.current));
-  }
-  const double duration = trajectory.back().time - trajectory.front().time;
-  metrics.steady_rms_error = steady_time > 0.0 ? std::sqrt(steady_sum / steady_time) : 0.0;
-  metrics.chattering = duration > 0.0 ? variation / duration : 0.0;
-  metrics.final_uncertainty_estimate = trajectory.back().uncertainty_estimate;
+  previous_ = b;
+  ++samples_;
+}
+
+Metrics MetricsAccumulator::Result() const {
+  if (samples_ < 2) throw std::invalid_argument("a trajectory needs two samples");
+  Metrics metrics = metrics_;
+  if (inside_) metrics.convergence_time = inside_since_;
+  const double duration = previous_.time - start_time_;
+  metrics.steady_rms_error = steady_time_ > 0.0 ? std::sqrt(steady_sum_ / steady_time_) : 0.0;
+  metrics.chattering = duration > 0.0 ? variation_ / duration : 0.0;
+  metrics.final_uncertainty_estimate = previous_.uncertainty_estimate;
   return metrics;
+}
+
+Metrics ComputeMetrics(const Trajectory& trajectory, const MetricsSettings& settings) {
+  MetricsAccumulator accumulator(settings);
+  for (const TrajectorySample& sample : trajectory) accumulator.Add(sample);
+  return accumulator.Result();
 }
 
 }  // namespace frictune

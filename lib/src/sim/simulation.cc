@@ -32,21 +32,36 @@ JointFriction FrictionFromModel(const std::string& model, double zero_speed_band
   return friction;
 }
 
-Manipulator MakePlant(const SimulationConfig& config) {
-  return Manipulator(config.plant, config.drive, config.equilibrator,
-                     FrictionFromModel(config.friction_model, config.zero_speed_band));
-}
-
-NominalModel MakeNominalModel(const SimulationConfig& config) {
-  ManipulatorParameters nominal = config.plant;
-  RequireAtLeast("controller.nominal_payload", config.nominal_payload, 0.0);
-  nominal.payload = config.nominal_payload;
+ResolvedFriction ResolveFriction(const SimulationConfig& config) {
   const std::string& compensation = config.friction_compensation;
   const std::string model = compensation == "model" ? config.friction_model
                             : compensation == "off" ? "none"
                                                     : compensation;
-  return NominalModel(Manipulator(nominal, config.drive, config.equilibrator,
-                                  FrictionFromModel(model, config.zero_speed_band)),
+  ResolvedFriction friction;
+  friction.plant = FrictionFromModel(config.friction_model, config.zero_speed_band);
+  friction.compensation = model == config.friction_model
+                              ? friction.plant
+                              : FrictionFromModel(model, config.zero_speed_band);
+  return friction;
+}
+
+Manipulator MakePlant(const SimulationConfig& config) {
+  return MakePlant(config, ResolveFriction(config).plant);
+}
+
+Manipulator MakePlant(const SimulationConfig& config, const JointFriction& friction) {
+  return Manipulator(config.plant, config.drive, config.equilibrator, friction);
+}
+
+NominalModel MakeNominalModel(const SimulationConfig& config) {
+  return MakeNominalModel(config, ResolveFriction(config).compensation);
+}
+
+NominalModel MakeNominalModel(const SimulationConfig& config, const JointFriction& compensation) {
+  ManipulatorParameters nominal = config.plant;
+  RequireAtLeast("controller.nominal_payload", config.nominal_payload, 0.0);
+  nominal.payload = config.nominal_payload;
+  return NominalModel(Manipulator(nominal, config.drive, config.equilibrator, compensation),
                       config.control.current_limit);
 }
 
@@ -65,9 +80,13 @@ std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
                               "while '" + kind + "' was given");
 }
 
-SimulationResult Simulate(const SimulationConfig& config) {
-  const Manipulator plant = MakePlant(config);
-  const NominalModel nominal = MakeNominalModel(config);
+namespace {
+
+// Builds the closed loop of `config` and runs it into `sink`; sets the two inertias.
+void RunClosedLoop(const SimulationConfig& config, const ResolvedFriction& friction,
+                   const Simulator::SampleSink& sink, double* inertia, double* nominal_inertia) {
+  const Manipulator plant = MakePlant(config, friction.plant);
+  const NominalModel nominal = MakeNominalModel(config, friction.compensation);
   const std::unique_ptr<Controller> controller = MakeController(config, nominal);
   const Disturbance disturbance(config.disturbance, config.scenario.seed);
   const Simulator simulator(plant, disturbance, config.reference, config.control);
@@ -75,23 +94,37 @@ SimulationResult Simulate(const SimulationConfig& config) {
   Encoder encoder(config.sensor, config.control.sample_time, config.scenario.seed + 1);
   RequireFinite("scenario.initial_angle", config.scenario.initial_angle);
   RequireFinite("scenario.initial_speed", config.scenario.initial_speed);
+  simulator.Stream(*controller, encoder,
+                   {config.scenario.initial_angle, config.scenario.initial_speed},
+                   config.scenario.duration, sink);
+  if (inertia) *inertia = plant.Inertia();
+  if (nominal_inertia) *nominal_inertia = nominal.model().Inertia();
+}
 
+}  // namespace
+
+SimulationResult Simulate(const SimulationConfig& config) {
   SimulationResult result;
-  result.trajectory = simulator.Run(
-      *controller, encoder, {config.scenario.initial_angle, config.scenario.initial_speed},
-      config.scenario.duration);
-  result.metrics = ComputeMetrics(result.trajectory, config.metrics);
-  result.inertia = plant.Inertia();
-  result.nominal_inertia = nominal.model().Inertia();
+  MetricsAccumulator metrics(config.metrics);
+  RunClosedLoop(config, ResolveFriction(config),
+                [&](const TrajectorySample& sample) {
+                  result.trajectory.push_back(sample);
+                  metrics.Add(sample);
+                  return true;
+                },
+                &result.inertia, &result.nominal_inertia);
+  result.metrics = metrics.Result();
   return result;
 }
 
-nlohmann::json SimulationResultToJson(const SimulationConfig& config,
-                                      const SimulationResult& result) {
-  const Metrics& m = result.metrics;
-  nlohmann::json metrics = {
+void SimulateStream(const SimulationConfig& config, const ResolvedFriction& friction,
+                    const Simulator::SampleSink& sink) {
+  RunClosedLoop(config, friction, sink, nullptr, nullptr);
+}
+
+nlohmann::json MetricsToJson(const Metrics& m) {
+  return {
       {"convergence_time", m.convergence_time ? nlohmann::json(*m.convergence_time) : nullptr},
-      {"tolerance", config.metrics.tolerance},
       {"iae", m.iae},
       {"ise", m.ise},
       {"itae", m.itae},
@@ -100,6 +133,12 @@ nlohmann::json SimulationResultToJson(const SimulationConfig& config,
       {"chattering", m.chattering},
       {"final_uncertainty_estimate", m.final_uncertainty_estimate},
   };
+}
+
+nlohmann::json SimulationResultToJson(const SimulationConfig& config,
+                                      const SimulationResult& result) {
+  nlohmann::json metrics = MetricsToJson(result.metrics);
+  metrics["tolerance"] = config.metrics.tolerance;
   nlohmann::json units = {{"convergence_time", "s"}, {"tolerance", "rad"},
                           {"iae", "rad*s"},          {"ise", "rad^2*s"},
                           {"itae", "rad*s^2"},       {"steady_rms_error", "rad"},

@@ -44,18 +44,31 @@ Simulator::State Simulator::Derivative(double time, const State& state, double c
           plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time))};
 }
 
+long Simulator::Periods(double duration) const {
+  RequireAbove("scenario.duration", duration, 0.0);
+  return std::max(1L, std::lround(duration / settings_.sample_time));
+}
+
 Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
                           double duration) const {
-  RequireAbove("scenario.duration", duration, 0.0);
+  Trajectory trajectory;
+  trajectory.reserve(Periods(duration) + 1);
+  Stream(controller, encoder, initial, duration, [&trajectory](const TrajectorySample& sample) {
+    trajectory.push_back(sample);
+    return true;
+  });
+  return trajectory;
+}
+
+void Simulator::Stream(Controller& controller, Encoder& encoder, const State& initial,
+                       double duration, const SampleSink& sink) const {
   const double ts = settings_.sample_time;
-  const long periods = std::max(1L, std::lround(duration / ts));
+  const long periods = Periods(duration);
   const double h = ts / settings_.substeps;
   auto derivative = [this](double current) {
     return [this, current](double t, const State& x) { return Derivative(t, x, current); };
   };
 
-  Trajectory trajectory;
-  trajectory.reserve(periods + 1);
   State state = initial;
   for (long k = 0; k <= periods; ++k) {
     const double t = k * ts;
@@ -84,13 +97,11 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
     sample.gravity_torque = plant_.GravityTorque(state[0]);
     sample.friction_torque = plant_.FrictionTorque(state[1]);
     sample.disturbance_torque = disturbance_.Torque(t);
-    trajectory.push_back(sample);
-    if (k == periods) break;
+    if (!sink(sample) || k == periods) break;
 
     const auto f = derivative(current);
     for (int i = 0; i < settings_.substeps; ++i) state = Rk4Step<2>(f, t + i * h, state, h);
   }
-  return trajectory;
 }
 
 }  // namespace frictune

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace frictune {
 
@@ -15,5 +17,9 @@ enum class NumberParse {
 // Parses the whole of `text` as a decimal double, allowing a leading '+'. The value is
 // written only on kOk. Locale-independent (std::from_chars).
 NumberParse ParseNumber(std::string_view text, double* value);
+
+// The items of a list such as "a,b,,c" split at `separator`, empty ones kept (a trailing
+// separator adds none), for parsers of command-line lists.
+std::vector<std::string> SplitText(const std::string& text, char separator);
 
 }  // namespace frictune

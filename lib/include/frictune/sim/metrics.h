@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 
 #include "frictune/sim/trajectory.h"
@@ -25,6 +26,30 @@ struct Metrics {
   double max_abs_current = 0.0;  // [A]
   double chattering = 0.0;       // total variation of the current per second [A/s]
   double final_uncertainty_estimate = 0.0;  // U-hat at the end [rad/s^2]
+};
+
+// Metrics built sample by sample, so that a run need not keep its trajectory (the gain
+// tuner runs thousands). Adding the samples of a trajectory in order gives exactly what
+// ComputeMetrics gives for it.
+class MetricsAccumulator {
+ public:
+  // Throws std::invalid_argument naming a bad setting.
+  explicit MetricsAccumulator(const MetricsSettings& settings);
+
+  void Add(const TrajectorySample& sample);
+  std::size_t Samples() const { return samples_; }
+  // Throws std::invalid_argument when fewer than two samples were added.
+  Metrics Result() const;
+
+ private:
+  MetricsSettings settings_;
+  Metrics metrics_;
+  std::size_t samples_ = 0;
+  TrajectorySample previous_;
+  double start_time_ = 0.0;
+  bool inside_ = false;       // |e| within the tolerance since inside_since_
+  double inside_since_ = 0.0;
+  double steady_sum_ = 0.0, steady_time_ = 0.0, variation_ = 0.0;
 };
 
 // Throws std::invalid_argument for an empty trajectory or bad settings.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 
 #include "frictune/control/controller.h"
 #include "frictune/plant/disturbance.h"
@@ -36,10 +37,19 @@ class Simulator {
   Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
                  double duration) const;
 
+  // Receives each sample as it is made; returning false ends the run there.
+  using SampleSink = std::function<bool(const TrajectorySample&)>;
+  // The run of Run() with the samples handed to `sink` instead of kept.
+  void Stream(Controller& controller, Encoder& encoder, const State& initial,
+              double duration, const SampleSink& sink) const;
+
   // Plant derivative with the current held: (theta', theta'').
   State Derivative(double time, const State& state, double current) const;
 
  private:
+  // Whole control periods in `duration` [s], at least one; throws for a duration not > 0.
+  long Periods(double duration) const;
+
   Manipulator plant_;
   Disturbance disturbance_;
   ReferenceSettings reference_;

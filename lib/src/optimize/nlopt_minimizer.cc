@@ -1,0 +1,188 @@
+#include "frictune/optimize/nlopt_minimizer.h"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
+
+namespace frictune {
+namespace {
+
+nlopt_algorithm AlgorithmFromName(const std::string& name) {
+  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
+  if (static_cast<int>(algorithm) < 0 || algorithm >= NLOPT_NUM_ALGORITHMS) {
+    throw std::invalid_argument("unknown NLopt algorithm '" + name +
+                                "' (NLopt's names, e.g. LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, "
+                                "LD_LBFGS, LD_SLSQP, GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, "
+                                "G_MLSL_LDS)");
+  }
+  return algorithm;
+}
+
+bool IsLocal(const std::string& name) {
+  return name.rfind("LN_", 0) == 0 || name.rfind("LD_", 0) == 0;
+}
+
+bool NeedsGradient(const std::string& name) {
+  return name.rfind("LD_", 0) == 0 || name.rfind("GD_", 0) == 0;
+}
+
+struct OptDeleter {
+  void operator()(nlopt_opt opt) const { nlopt_destroy(opt); }
+};
+using Opt = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
+
+// The cost as NLopt sees it. Anything thrown inside is caught here, recorded and turned
+// into a forced stop, because an exception must not unwind through NLopt's C frames.
+struct Callback {
+  const BoxProblem* problem = nullptr;
+  const NloptMinimizer::CostAndGradient* gradient = nullptr;
+  const NloptMinimizer::Options* options = nullptr;
+  nlopt_opt opt = nullptr;  // the optimiser running, to stop it
+  std::int64_t evaluations = 0;
+  double best = HUGE_VAL;
+  std::vector<double> best_x;  // NLopt may hand back another point when it fails
+  std::vector<double> history;
+  std::exception_ptr error;
+
+  double Evaluate(const double* x, double* slope) {
+    const double cost = slope ? (*gradient)(x, slope) : problem->cost(x);
+    const double seen = std::isfinite(cost) ? cost : HUGE_VAL;
+    ++evaluations;
+    if (seen < best || best_x.empty()) {
+      best = seen;
+      best_x.assign(x, x + problem->Dimension());
+    }
+    history.push_back(best);
+    if (options->progress && evaluations % options->progress_interval == 0) {
+      options->progress(evaluations, best);
+    }
+    return seen;
+  }
+
+  static double Function(unsigned, const double* x, double* slope, void* data) {
+    auto* self = static_cast<Callback*>(data);
+    try {
+      return self->Evaluate(x, slope);
+    } catch (...) {
+      self->error = std::current_exception();
+      nlopt_force_stop(self->opt);
+      return HUGE_VAL;
+    }
+  }
+};
+
+void Check(nlopt_result result, nlopt_opt opt, const char* what) {
+  if (result < 0) {
+    const char* reason = nlopt_get_errmsg(opt);
+    throw std::invalid_argument(std::string("NLopt rejected ") + what + ": " +
+                                (reason ? reason : nlopt_result_to_string(result)));
+  }
+}
+
+void SetStopping(nlopt_opt opt, const std::string& name, const NloptMinimizer::Options& options) {
+  Check(nlopt_set_maxeval(opt, static_cast<int>(options.max_evaluations)), opt,
+        "the evaluation budget");
+  if (options.max_seconds > 0.0) {
+    Check(nlopt_set_maxtime(opt, options.max_seconds), opt, "the time budget");
+  }
+  if (!IsLocal(name)) return;
+  Check(nlopt_set_xtol_rel(opt, options.relative_x_tolerance), opt, "xtol_rel");
+  Check(nlopt_set_ftol_rel(opt, options.relative_f_tolerance), opt, "ftol_rel");
+}
+
+}  // namespace
+
+bool NloptMinimizer::IsAlgorithm(const std::string& name) {
+  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
+  return static_cast<int>(algorithm) >= 0 && algorithm < NLOPT_NUM_ALGORITHMS;
+}
+
+bool NloptMinimizer::NeedsLocalAlgorithm(const std::string& name) {
+  return name.rfind("G_MLSL", 0) == 0 || name.rfind("AUGLAG", 0) == 0 ||
+         name.rfind("GD_MLSL", 0) == 0 || name.rfind("GN_MLSL", 0) == 0;
+}
+
+NloptMinimizer::NloptMinimizer(Options options) : options_(std::move(options)) {
+  AlgorithmFromName(options_.algorithm);
+  if (NeedsLocalAlgorithm(options_.algorithm)) AlgorithmFromName(options_.local_algorithm);
+  if (options_.max_evaluations < 1 || options_.max_evaluations > 2000000000) {
+    throw std::invalid_argument("nlopt max_evaluations must be in [1, 2e9], while a value of " +
+                                std::to_string(options_.max_evaluations) + " was detected");
+  }
+  if (!(options_.relative_x_tolerance >= 0.0) || !(options_.relative_f_tolerance >= 0.0) ||
+      !(options_.max_seconds >= 0.0)) {
+    throw std::invalid_argument("nlopt tolerances and max_seconds must be >= 0");
+  }
+  if (options_.progress_interval < 1) {
+    throw std::invalid_argument("nlopt progress_interval must be >= 1, while a value of " +
+                                std::to_string(options_.progress_interval) + " was detected");
+  }
+}
+
+NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
+                                                std::vector<double> start,
+                                                const CostAndGradient& gradient) const {
+  problem.Validate();
+  const unsigned n = static_cast<unsigned>(problem.Dimension());
+  if (start.size() != n) {
+    throw std::invalid_argument("the start point has " + std::to_string(start.size()) +
+                                " values for a problem of " + std::to_string(n) + " variables");
+  }
+  const bool uses_gradient = NeedsGradient(options_.algorithm) ||
+                             (NeedsLocalAlgorithm(options_.algorithm) &&
+                              NeedsGradient(options_.local_algorithm));
+  if (uses_gradient && !gradient) {
+    throw std::invalid_argument("NLopt algorithm " + options_.algorithm +
+                                " needs the cost's gradient, which this problem does not give");
+  }
+  for (unsigned k = 0; k < n; ++k) {
+    start[k] = std::min(std::max(start[k], problem.lower[k]), problem.upper[k]);
+  }
+  const auto started = std::chrono::steady_clock::now();
+
+  Callback callback;
+  callback.problem = &problem;
+  callback.gradient = &gradient;
+  callback.options = &options_;
+  Opt opt(nlopt_create(AlgorithmFromName(options_.algorithm), n));
+  Opt local;
+  callback.opt = opt.get();
+  nlopt_srand(options_.seed);
+  Check(nlopt_set_lower_bounds(opt.get(), problem.lower.data()), opt.get(), "the lower bounds");
+  Check(nlopt_set_upper_bounds(opt.get(), problem.upper.data()), opt.get(), "the upper bounds");
+  Check(nlopt_set_min_objective(opt.get(), &Callback::Function, &callback), opt.get(),
+        "the objective");
+  SetStopping(opt.get(), options_.algorithm, options_);
+  if (NeedsLocalAlgorithm(options_.algorithm)) {
+    local.reset(nlopt_create(AlgorithmFromName(options_.local_algorithm), n));
+    SetStopping(local.get(), options_.local_algorithm, options_);
+    Check(nlopt_set_local_optimizer(opt.get(), local.get()), opt.get(), "the local optimizer");
+  }
+
+  double cost = 0.0;
+  const nlopt_result status = nlopt_optimize(opt.get(), start.data(), &cost);
+  if (callback.error) std::rethrow_exception(callback.error);
+  if (status == NLOPT_INVALID_ARGS) Check(status, opt.get(), options_.algorithm.c_str());
+
+  Result result;
+  const bool seen_better = !callback.best_x.empty() && callback.best < cost;
+  result.x = seen_better ? callback.best_x : start;
+  result.cost = seen_better ? callback.best : cost;
+  result.evaluations = callback.evaluations;
+  result.iterations = static_cast<int>(std::min<std::int64_t>(callback.evaluations, 2000000000));
+  result.best_cost_history = std::move(callback.history);
+  result.termination = nlopt_result_to_string(status);
+  result.failed = status < 0;
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (options_.progress) options_.progress(result.evaluations, callback.best);
+  return result;
+}
+
+}  // namespace frictune

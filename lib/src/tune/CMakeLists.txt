@@ -1,0 +1,1 @@
+target_sources(frictune PRIVATE scenario.cc variables.cc objective.cc tuner.cc)

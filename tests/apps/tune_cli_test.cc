@@ -1,0 +1,101 @@
+// End-to-end tests of frictune tune: exit codes, messages, the JSON keys of the contract,
+// and the written configuration reproducing the reported metrics under simulate.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/run_frictune.h"
+#include "test_support.h"
+
+namespace frictune {
+namespace {
+
+using testing::CommandResult;
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("frictune_tune_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file);
+}
+
+// Two short scenarios keep the end-to-end runs quick.
+std::string ScenarioFile() {
+  const std::string path = TempPath("scenarios.json");
+  std::ofstream(path) << R"({"combine": "worst", "scenarios": [
+    {"name": "light", "set": {"plant": {"payload": 0.5}, "scenario": {"duration": 1.0, "initial_angle": 0.03}}},
+    {"name": "heavy", "set": {"plant": {"payload": 1.5}, "scenario": {"duration": 1.0, "initial_angle": 0.03}}}]})";
+  return path;
+}
+
+TEST(TuneCli, HelpTeachesWithAnExample) {
+  const CommandResult help = testing::Frictune("tune --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("Example"), std::string::npos);
+  EXPECT_NE(help.output.find("--optimizer"), std::string::npos);
+}
+
+TEST(TuneCli, TheWrittenConfigurationReproducesTheReportedMetrics) {
+  const std::string json_path = TempPath("tune.json"), tuned_path = TempPath("tuned.json");
+  const CommandResult run = testing::Frictune(
+      "tune --scenarios " + ScenarioFile() + " --budget " + (testing::kSanitized ? "12" : "48") +
+      " --population 12 --seed 5 --json " + json_path + " -o " + tuned_path);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("before"), std::string::npos);
+  const nlohmann::json tune = ReadJson(json_path);
+  for (const char* key : {"k", "k1", "k2", "gamma", "delta"}) {
+    EXPECT_TRUE(tune["gains"].contains(key)) << key;
+  }
+  EXPECT_LE(tune["objective_after"].get<double>(), tune["objective_before"].get<double>());
+  const nlohmann::json written = ReadJson(tuned_path);
+  EXPECT_EQ(written["anftsm"]["gamma"], tune["gains"]["gamma"]);
+
+  for (const nlohmann::json& scenario : tune["scenarios"]) {
+    std::string sets;
+    for (const auto& assignment : scenario["set"]) sets += " --set " + assignment.get<std::string>();
+    const std::string sim_path = TempPath("sim.json");
+    const CommandResult sim =
+        testing::Frictune("simulate --config " + tuned_path + sets + " --json " + sim_path);
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    const nlohmann::json metrics = ReadJson(sim_path)["metrics"];
+    const nlohmann::json& after = scenario["after"];
+    for (const char* key : {"iae", "itae", "max_abs_current", "chattering"}) {
+      EXPECT_DOUBLE_EQ(metrics[key].get<double>(), after[key].get<double>()) << key;
+    }
+    EXPECT_EQ(metrics["convergence_time"], after["convergence_time"]);
+  }
+}
+
+TEST(TuneCli, AnImpossibleRequirementFailsNamingIt) {
+  const CommandResult run = testing::Frictune("tune --scenarios " + ScenarioFile() +
+                                              " --budget 12 --population 6 --require convergence_time=0.001");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("requirement cannot be met: convergence_time <= 0.001 s"),
+            std::string::npos)
+      << run.output;
+}
+
+TEST(TuneCli, BadValuesAreUsageErrorsNamingOptionAndValue) {
+  const CommandResult optimizer = testing::Frictune("tune --optimizer nlopt:LN_NOPE");
+  EXPECT_EQ(optimizer.exit_code, 2);
+  EXPECT_NE(optimizer.output.find("--optimizer"), std::string::npos) << optimizer.output;
+  EXPECT_NE(optimizer.output.find("LN_NOPE"), std::string::npos) << optimizer.output;
+  const CommandResult variables = testing::Frictune("tune --controller pid --variables kp,gamma");
+  EXPECT_EQ(variables.exit_code, 2);
+  EXPECT_NE(variables.output.find("'gamma'"), std::string::npos) << variables.output;
+  const CommandResult requirement = testing::Frictune("tune --require overshoot=3");
+  EXPECT_EQ(requirement.exit_code, 2);
+  EXPECT_NE(requirement.output.find("overshoot"), std::string::npos) << requirement.output;
+}
+
+}  // namespace
+}  // namespace frictune

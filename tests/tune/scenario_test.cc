@@ -1,0 +1,94 @@
+#include "frictune/tune/scenario.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "frictune/tune/objective.h"
+#include "test_support.h"
+
+namespace frictune {
+namespace {
+
+TEST(TuneScenarios, TheDefaultsCoverPayloadsStartsModelErrorAndADisturbance) {
+  const std::vector<TuneScenario> s =
+      ScenariosFromJson(DefaultScenariosJson(3.0), "defaults", SimulationConfig{});
+  ASSERT_EQ(s.size(), 8u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(s[i].config.plant.payload, 0.5 * (i % 3 + 1)) << s[i].name;
+    EXPECT_EQ(s[i].config.scenario.initial_angle, i < 3 ? 0.0 : 0.03) << s[i].name;
+    EXPECT_EQ(s[i].config.scenario.duration, 3.0);
+  }
+  EXPECT_EQ(s[7].config.disturbance.kind, "sum");
+  EXPECT_EQ(s[7].config.disturbance.step_time, 1.5);
+  // Only the identified scenario compensates with something other than the plant's model.
+  const JointFriction table2;
+  for (int i = 0; i < 8; ++i) {
+    for (const double v : {-0.05, 0.05}) {
+      EXPECT_EQ(s[i].friction.plant.Torque(v), table2.Torque(v));
+      EXPECT_EQ(s[i].friction.compensation.Torque(v) == table2.Torque(v), i != 6) << s[i].name;
+    }
+  }
+}
+
+// The fit is as wrong as 0.5 N*m of noise on 20 samples leaves it: off the truth, but by
+// a fraction of the friction (Table 2's Coulomb levels are about 6-7 N*m).
+TEST(TuneScenarios, TheIdentifiedCompensationIsNearButNotTheTruth) {
+  const JointFriction plant;
+  const JointFriction fit = IdentifyCompensation(plant, IdentifiedCompensation{});
+  double largest = 0.0;
+  for (const double v : {-0.5, -0.1, -0.02, 0.02, 0.1, 0.5}) {
+    largest = std::max(largest, std::abs(fit.Torque(v) - plant.Torque(v)));
+  }
+  EXPECT_GT(largest, 0.01);
+  EXPECT_LT(largest, 1.5);
+  IdentifiedCompensation exact;
+  exact.noise_sd = 0.0;
+  const JointFriction truth = IdentifyCompensation(plant, exact);
+  EXPECT_NEAR(truth.Torque(0.1), plant.Torque(0.1), 1e-6);
+}
+
+// data/tune_scenarios.json is the built-in default, scenarios and objective settings alike.
+TEST(TuneScenarios, TheShippedFileIsTheDefault) {
+  std::ifstream file(testing::SourcePath("data/tune_scenarios.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_EQ(json["scenarios"], DefaultScenariosJson(4.0));
+  ObjectiveSettings read;
+  read.combine = "mean";
+  read.weights.itae = 0.0;
+  ApplyObjectiveJson(json, "data/tune_scenarios.json", &read);
+  const ObjectiveSettings defaults;
+  EXPECT_EQ(read.combine, defaults.combine);
+  EXPECT_EQ(read.weights.convergence_time, defaults.weights.convergence_time);
+  EXPECT_EQ(read.weights.itae, defaults.weights.itae);
+  EXPECT_EQ(read.weights.chattering, defaults.weights.chattering);
+  EXPECT_EQ(read.weights.saturation, defaults.weights.saturation);
+  EXPECT_EQ(read.requirements.penalty, defaults.requirements.penalty);
+}
+
+TEST(TuneScenarios, AFileNamesTheBadScenarioAndKey) {
+  const auto message = [](const nlohmann::json& list) {
+    try {
+      ScenariosFromJson(list, "s.json", SimulationConfig{});
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("no exception");
+  };
+  const std::string unknown =
+      message(nlohmann::json::parse(R"([{"name": "heavy", "set": {"plant": {"payloat": 2}}}])"));
+  EXPECT_NE(unknown.find("s.json"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("heavy"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("plant.payloat"), std::string::npos) << unknown;
+  EXPECT_NE(message(nlohmann::json::parse(R"([{"name": "w", "weight": -1}])")).find("weight"),
+            std::string::npos);
+  EXPECT_NE(message(nlohmann::json::parse(R"([{"name": "x", "colour": 1}])")).find("colour"),
+            std::string::npos);
+  EXPECT_NE(message(nlohmann::json::array()).find("non-empty"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace frictune
