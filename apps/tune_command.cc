@@ -155,7 +155,7 @@ void PrintResult(const Setup& setup, const TuneResult& r) {
   std::cout << "  gain            start        tuned\n";
   for (std::size_t i = 0; i < setup.variables.size(); ++i) {
     std::string name = setup.variables[i].name;
-    name.resize(std::max<std::size_t>(name.size(), 14), ' ');
+    name.resize(std::max<std::size_t>(name.size() + 1, 16), ' ');
     std::cout << "  " << name << Format("%-12.6g", r.start[i]) << " " << Format("%.6g", r.tuned[i]) << '\n';
   }
   std::cout << "  objective       " << Format("%-12.6g", r.before.objective) << " "

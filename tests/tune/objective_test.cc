@@ -45,6 +45,21 @@ TEST(TuningObjective, ScoresEachScenarioFromTheSameMetricsAsSimulate) {
   }
 }
 
+// A target convergence time adds |T_c - target| times its weight, and nothing without one.
+TEST(TuningObjective, ATargetConvergenceTimeAddsTheDistanceToIt) {
+  const TuningObjective plain(TwoScenarios(), DefaultVariables("anftsm"), {});
+  const ScenarioOutcome untargeted = plain.Evaluate(PaperGains()).scenarios[0];
+  ASSERT_TRUE(untargeted.metrics.convergence_time.has_value());
+  std::vector<TuneScenario> targeted = TwoScenarios();
+  targeted[0].target_convergence_time = *untargeted.metrics.convergence_time + 0.25;
+  ObjectiveSettings settings;
+  settings.weights.convergence_target = 4.0;
+  const TuningObjective objective(targeted, DefaultVariables("anftsm"), settings);
+  const Evaluation e = objective.Evaluate(PaperGains());
+  EXPECT_NEAR(e.scenarios[0].cost, untargeted.cost + 4.0 * 0.25, 1e-12);
+  EXPECT_EQ(e.scenarios[1].cost, plain.Evaluate(PaperGains()).scenarios[1].cost);
+}
+
 TEST(TuningObjective, WorstCaseIsTheLargestWeightedCostAndMeanTheWeightedMean) {
   ObjectiveSettings mean;
   mean.combine = "mean";

@@ -66,6 +66,7 @@ TEST(TuneScenarios, TheShippedFileIsTheDefault) {
   EXPECT_EQ(read.weights.itae, defaults.weights.itae);
   EXPECT_EQ(read.weights.chattering, defaults.weights.chattering);
   EXPECT_EQ(read.weights.saturation, defaults.weights.saturation);
+  EXPECT_EQ(read.weights.convergence_target, defaults.weights.convergence_target);
   EXPECT_EQ(read.requirements.penalty, defaults.requirements.penalty);
 }
 

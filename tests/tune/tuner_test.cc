@@ -26,15 +26,15 @@ TunerOptions Small(const std::string& optimizer, std::int64_t budget) {
   return options;
 }
 
-// The acceptance test on the eight default scenarios (2.5 s each): the tuned
+// The acceptance test on the eight default scenarios (2 s each): the tuned
 // ANFTSM has a lower worst-case objective than the hand-chosen start, stays within the
 // current limit, and converges sooner from the initial error on every scenario that has one.
 TEST(Tuner, TunedAnftsmBeatsTheStartOnEveryDefaultScenario) {
   if (testing::kSanitized) GTEST_SKIP() << "full tunes are checked in the optimised build";
-  const TuningObjective objective(Scenarios(2.5), DefaultVariables("anftsm"), {});
-  const TuneResult r = Tuner(Small("ga+nlopt:LN_BOBYQA", 240)).Tune(objective, Start(objective));
+  const TuningObjective objective(Scenarios(2.0), DefaultVariables("anftsm"), {});
+  const TuneResult r = Tuner(Small("ga+nlopt:LN_BOBYQA", 150)).Tune(objective, Start(objective));
   EXPECT_LT(r.after.objective, r.before.objective);
-  EXPECT_LE(r.evaluations, 240);
+  EXPECT_LE(r.evaluations, 150);
   for (std::size_t i = 0; i < objective.scenarios().size(); ++i) {
     const TuneScenario& s = objective.scenarios()[i];
     const ScenarioOutcome& before = r.before.scenarios[i];

@@ -47,6 +47,7 @@ void ObjectiveSettings::Validate() const {
   RequireAtLeast("weights.itae", weights.itae, 0.0);
   RequireAtLeast("weights.chattering", weights.chattering, 0.0);
   RequireAtLeast("weights.saturation", weights.saturation, 0.0);
+  RequireAtLeast("weights.convergence_target", weights.convergence_target, 0.0);
   RequireAbove("requirements.penalty", requirements.penalty, 0.0);
   for (const Requirement& r : RequirementsOf(requirements)) {
     if (r.limit) RequireAbove(std::string("requirements.") + r.name, *r.limit, 0.0);
@@ -80,10 +81,12 @@ void ApplyObjectiveJson(const nlohmann::json& json, const std::string& source,
                          : name == "itae"           ? &w.itae
                          : name == "chattering"     ? &w.chattering
                          : name == "saturation"     ? &w.saturation
+                         : name == "convergence_target" ? &w.convergence_target
                                                     : nullptr;
         if (!target) {
           throw std::invalid_argument(where + "." + name +
-                                      " is unknown (convergence_time, itae, chattering, saturation)");
+                                      " is unknown (convergence_time, itae, chattering, "
+                                      "saturation, convergence_target)");
         }
         ReadNumber(weight, where + "." + name, target);
       }
@@ -176,6 +179,10 @@ ScenarioOutcome TuningObjective::Run(const TuneScenario& scenario,
     outcome.cost = w.convergence_time * SettlingOrDuration(outcome, scenario) +
                    w.itae * outcome.metrics.itae + w.chattering * outcome.metrics.chattering +
                    w.saturation * outcome.saturation;
+    if (scenario.target_convergence_time) {
+      outcome.cost += w.convergence_target *
+                      std::abs(SettlingOrDuration(outcome, scenario) - *scenario.target_convergence_time);
+    }
     for (const Requirement& r : RequirementsOf(settings_.requirements)) {
       if (!r.limit) continue;
       const double value = r.value(outcome, scenario);

@@ -62,8 +62,10 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
     scenario.name = entry.value("name", "scenario " + std::to_string(i + 1));
     const std::string where = source + ": scenario '" + scenario.name + "'";
     for (const auto& [key, value] : entry.items()) {
-      if (key != "name" && key != "weight" && key != "set" && key != "identified_compensation") {
-        Reject(where, "unknown key '" + key + "' (name, weight, set, identified_compensation)");
+      if (key != "name" && key != "weight" && key != "set" && key != "identified_compensation" &&
+          key != "target_convergence_time") {
+        Reject(where, "unknown key '" + key +
+                          "' (name, weight, set, identified_compensation, target_convergence_time)");
       }
     }
     const nlohmann::json weight = entry.value("weight", nlohmann::json(1.0));
@@ -73,6 +75,14 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
       RequireAbove("weight", scenario.weight, 0.0);
     } catch (const std::invalid_argument& error) {
       Reject(where, error.what());
+    }
+    if (entry.contains("target_convergence_time")) {
+      const nlohmann::json& target = entry["target_convergence_time"];
+      if (!target.is_number() || !(target.get<double>() >= 0.0)) {
+        Reject(where, "target_convergence_time must be a number >= 0, while " + target.dump() +
+                          " was given");
+      }
+      scenario.target_convergence_time = target.get<double>();
     }
     scenario.config = base;
     scenario.overrides = entry.value("set", nlohmann::json::object());

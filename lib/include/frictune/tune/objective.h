@@ -14,15 +14,17 @@ namespace frictune {
 
 // Weights of the per-scenario cost, each >= 0:
 //   cost = convergence_time * T_c + itae * ITAE + chattering * C + saturation * S
-//          + requirement penalties,
+//          + convergence_target * |T_c - target| + requirement penalties,
 // T_c the convergence time [s] (the run's duration when it never settles), ITAE
 // [rad*s^2], C the chattering [A/s], S the fraction of samples with the current at the
-// drive's limit [-]. Every term is >= 0, so a cost is never negative.
+// drive's limit [-], target the scenario's target_convergence_time (the term is absent
+// when it has none). Every term is >= 0, so a cost is never negative.
 struct ObjectiveWeights {
-  double convergence_time = 1.0;  // [1/s]
-  double itae = 10.0;             // [1/(rad*s^2)]
-  double chattering = 0.01;       // [s/A]
-  double saturation = 2.0;        // [-]
+  double convergence_time = 1.0;    // [1/s]
+  double itae = 10.0;               // [1/(rad*s^2)]
+  double chattering = 0.01;         // [s/A]
+  double saturation = 2.0;          // [-]
+  double convergence_target = 1.0;  // [1/s]
 };
 
 // Requirements a tuned controller must meet on every scenario; unset ones are not

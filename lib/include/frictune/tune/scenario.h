@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct TuneScenario {
   SimulationConfig config;    // friction.* of it are descriptive only; `friction` is used
   ResolvedFriction friction;
   nlohmann::json overrides;   // what the scenario changes in the base, as config JSON
+  // A convergence time to match [s] (calibration against a reported one), or none.
+  std::optional<double> target_convergence_time;
 };
 
 // Compensation from an identification: a constant-speed sweep of the plant's friction with
@@ -37,7 +40,8 @@ JointFriction IdentifyCompensation(const JointFriction& plant, const IdentifiedC
 
 // Scenarios from a JSON list, each
 //   {"name": "...", "weight": 1, "set": {section: {key: value}},
-//    "identified_compensation": {"speeds": "...", "noise_sd": 0.5, "seed": 7}}
+//    "identified_compensation": {"speeds": "...", "noise_sd": 0.5, "seed": 7},
+//    "target_convergence_time": 1.1}
 // where "set" changes the base configuration as a configuration file would, and the
 // optional "identified_compensation" replaces the compensated friction by a fit
 // (IdentifyCompensation). "weight" defaults to 1, "set" to nothing. Throws
