@@ -216,8 +216,9 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
       "Default scenarios: payloads 0.5, 1.0, 1.5 kg from the paper's start and from a 30 mrad\n"
       "error; 1.0 kg compensating a fit identified from a noisy sweep; 1.0 kg with a step,\n"
       "sinusoidal and noise disturbance. A scenario file holds {\"scenarios\": [{\"name\",\n"
-      "\"weight\", \"set\": {section: {key: value}}, \"identified_compensation\": {}}],\n"
-      "\"combine\", \"weights\", \"requirements\"} (docs/tuning.md; data/tune_scenarios.json).\n"
+      "\"weight\", \"set\": {section: {key: value}}, \"identified_compensation\": {},\n"
+      "\"target_convergence_time\"}], \"combine\", \"weights\", \"requirements\"}\n"
+      "(docs/tuning.md; data/tune_scenarios.json; data/paper_calibration.json).\n"
       "Variables (--variables): anftsm k,k1,k2,gamma,delta (+a1,a2,eta); smc lambda,k,\n"
       "switching_gain,delta; tsm alpha,...; ntsm beta,...; pid kp,ki,kd; or KEY:LO:HI[:log].\n"
       "-o writes a configuration for 'frictune simulate --config'; with a scenario's --set\n"
@@ -263,7 +264,19 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
         throw CLI::ValidationError(option, error.what());
       }
     };
-    check("--optimizer", [&] { options->tuner.Validate(); });
+    // Each option checked alone, so that the message names the option that is wrong.
+    const TunerOptions given = options->tuner;
+    const auto check_one = [&check](const char* option, auto set) {
+      check(option, [&] {
+        TunerOptions one;
+        set(&one);
+        one.Validate();
+      });
+    };
+    check_one("--optimizer", [&](TunerOptions* t) { t->optimizer = given.optimizer; });
+    check_one("--budget", [&](TunerOptions* t) { t->budget = given.budget; });
+    check_one("--population", [&](TunerOptions* t) { t->population = given.population; });
+    check_one("--threads", [&](TunerOptions* t) { t->threads = given.threads; });
     check("--duration", [&] { DefaultScenariosJson(options->duration); });
     ObjectiveSettings settings;
     for (const std::string& requirement : options->requirements) {

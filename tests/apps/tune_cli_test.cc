@@ -92,6 +92,10 @@ TEST(TuneCli, BadValuesAreUsageErrorsNamingOptionAndValue) {
   const CommandResult variables = testing::Frictune("tune --controller pid --variables kp,gamma");
   EXPECT_EQ(variables.exit_code, 2);
   EXPECT_NE(variables.output.find("'gamma'"), std::string::npos) << variables.output;
+  const CommandResult budget = testing::Frictune("tune --budget 3");
+  EXPECT_EQ(budget.exit_code, 2);
+  EXPECT_NE(budget.output.find("--budget"), std::string::npos) << budget.output;
+  EXPECT_NE(budget.output.find("3"), std::string::npos) << budget.output;
   const CommandResult requirement = testing::Frictune("tune --require overshoot=3");
   EXPECT_EQ(requirement.exit_code, 2);
   EXPECT_NE(requirement.output.find("overshoot"), std::string::npos) << requirement.output;
