@@ -29,7 +29,8 @@ struct ObjectiveWeights {
 
 // Requirements a tuned controller must meet on every scenario; unset ones are not
 // required. A requirement not met adds penalty * (1 + relative excess) to the scenario's
-// cost, so any candidate meeting it beats every one that does not.
+// cost: a step of at least `penalty` wherever it starts to fail, so that a candidate
+// meeting it beats one that does not unless their other costs differ by more than that.
 struct Requirements {
   std::optional<double> convergence_time;  // T_c <= this [s]
   std::optional<double> max_abs_current;   // |I| <= this at every sample [A]
