@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 #include <stdexcept>
 
@@ -44,6 +45,12 @@ void AddDriveOptions(CLI::App& command, Drive* drive) {
                      "Motor torque constant kT [N*m/A]")
       ->check(DriveCheck(&Drive::torque_constant))
       ->capture_default_str();
+}
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
 }
 
 void PrintWarnings(const std::vector<std::string>& warnings) {

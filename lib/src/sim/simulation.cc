@@ -61,7 +61,11 @@ std::unique_ptr<Controller> MakeController(const SimulationConfig& config,
                               "while '" + kind + "' was given");
 }
 
-SimulationResult Simulate(const SimulationConfig& given) {
+namespace {
+
+// Builds the closed loop of `given` and runs it into `sink`; sets the two inertias.
+void RunClosedLoop(const SimulationConfig& given, const Simulator::SampleSink& sink,
+                   double* inertia, double* nominal_inertia) {
   SimulationConfig copy;
   const SimulationConfig& config = Resolved(given, &copy);
   const Manipulator plant = MakePlant(config);
@@ -73,23 +77,36 @@ SimulationResult Simulate(const SimulationConfig& given) {
   Encoder encoder(config.sensor, config.control.sample_time, config.scenario.seed + 1);
   RequireFinite("scenario.initial_angle", config.scenario.initial_angle);
   RequireFinite("scenario.initial_speed", config.scenario.initial_speed);
+  simulator.Stream(*controller, encoder,
+                   {config.scenario.initial_angle, config.scenario.initial_speed},
+                   config.scenario.duration, sink);
+  if (inertia) *inertia = plant.Inertia();
+  if (nominal_inertia) *nominal_inertia = nominal.model().Inertia();
+}
 
+}  // namespace
+
+SimulationResult Simulate(const SimulationConfig& config) {
   SimulationResult result;
-  result.trajectory = simulator.Run(
-      *controller, encoder, {config.scenario.initial_angle, config.scenario.initial_speed},
-      config.scenario.duration);
-  result.metrics = ComputeMetrics(result.trajectory, config.metrics);
-  result.inertia = plant.Inertia();
-  result.nominal_inertia = nominal.model().Inertia();
+  MetricsAccumulator metrics(config.metrics);
+  RunClosedLoop(config,
+                [&](const TrajectorySample& sample) {
+                  result.trajectory.push_back(sample);
+                  metrics.Add(sample);
+                  return true;
+                },
+                &result.inertia, &result.nominal_inertia);
+  result.metrics = metrics.Result();
   return result;
 }
 
-nlohmann::json SimulationResultToJson(const SimulationConfig& config,
-                                      const SimulationResult& result) {
-  const Metrics& m = result.metrics;
-  nlohmann::json metrics = {
+void SimulateStream(const SimulationConfig& config, const Simulator::SampleSink& sink) {
+  RunClosedLoop(config, sink, nullptr, nullptr);
+}
+
+nlohmann::json MetricsToJson(const Metrics& m) {
+  return {
       {"convergence_time", m.convergence_time ? nlohmann::json(*m.convergence_time) : nullptr},
-      {"tolerance", config.metrics.tolerance},
       {"iae", m.iae},
       {"ise", m.ise},
       {"itae", m.itae},
@@ -98,6 +115,12 @@ nlohmann::json SimulationResultToJson(const SimulationConfig& config,
       {"chattering", m.chattering},
       {"final_uncertainty_estimate", m.final_uncertainty_estimate},
   };
+}
+
+nlohmann::json SimulationResultToJson(const SimulationConfig& config,
+                                      const SimulationResult& result) {
+  nlohmann::json metrics = MetricsToJson(result.metrics);
+  metrics["tolerance"] = config.metrics.tolerance;
   nlohmann::json units = {{"convergence_time", "s"}, {"tolerance", "rad"},
                           {"iae", "rad*s"},          {"ise", "rad^2*s"},
                           {"itae", "rad*s^2"},       {"steady_rms_error", "rad"},

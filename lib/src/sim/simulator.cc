@@ -75,11 +75,26 @@ Simulator::State Simulator::Derivative(double time, const State& state, double c
           plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time), friction)};
 }
 
+long Simulator::Periods(double duration) const {
+  RequireAbove("scenario.duration", duration, 0.0);
+  return std::max(1L, std::lround(duration / settings_.sample_time));
+}
+
 Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
                           double duration) const {
-  RequireAbove("scenario.duration", duration, 0.0);
+  Trajectory trajectory;
+  trajectory.reserve(Periods(duration) + 1);
+  Stream(controller, encoder, initial, duration, [&trajectory](const TrajectorySample& sample) {
+    trajectory.push_back(sample);
+    return true;
+  });
+  return trajectory;
+}
+
+void Simulator::Stream(Controller& controller, Encoder& encoder, const State& initial,
+                       double duration, const SampleSink& sink) const {
   const double ts = settings_.sample_time;
-  const long periods = std::max(1L, std::lround(duration / ts));
+  const long periods = Periods(duration);
   const double h = ts / settings_.substeps;
   // LuGre's bristle state, held within each RK4 step and advanced after it.
   FrictionState<double> friction;
@@ -90,8 +105,6 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
     };
   };
 
-  Trajectory trajectory;
-  trajectory.reserve(periods + 1);
   State state = initial;
   for (long k = 0; k <= periods; ++k) {
     const double t = k * ts;
@@ -129,8 +142,7 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
           << " rad";
       throw SimulationDiverged(t, why.str());
     }
-    trajectory.push_back(sample);
-    if (k == periods) break;
+    if (!sink(sample) || k == periods) break;
 
     const auto f = derivative(current);
     for (int i = 0; i < settings_.substeps; ++i) {
@@ -138,7 +150,6 @@ Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State&
       plant_.friction().Advance(t + (i + 1) * h, state[0], state[1], &friction);
     }
   }
-  return trajectory;
 }
 
 }  // namespace frictune

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -54,12 +55,21 @@ class Simulator {
   Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
                  double duration) const;
 
+  // Receives each sample as it is made; returning false ends the run there.
+  using SampleSink = std::function<bool(const TrajectorySample&)>;
+  // The run of Run() with the samples handed to `sink` instead of kept.
+  void Stream(Controller& controller, Encoder& encoder, const State& initial,
+              double duration, const SampleSink& sink) const;
+
   // Plant derivative with the current held: (theta', theta''), with LuGre's state where
   // the friction has one.
   State Derivative(double time, const State& state, double current,
                    const FrictionState<double>* friction = nullptr) const;
 
  private:
+  // Whole control periods in `duration` [s], at least one; throws for a duration not > 0.
+  long Periods(double duration) const;
+
   Manipulator plant_;
   Disturbance disturbance_;
   ReferenceSettings reference_;
