@@ -1,8 +1,11 @@
 #pragma once
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "frictune/data/drive.h"
 
@@ -15,6 +18,18 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner);
 void AddCompareCommand(CLI::App& app, Runner* runner);
 void AddGenerateCommand(CLI::App& app, Runner* runner);
 void AddSimulateCommand(CLI::App& app, Runner* runner);
+void AddReportCommand(CLI::App& app, Runner* runner);
+
+// The command line frictune was started with, for the header of a report; main sets it.
+void SetCommandLine(int argc, char** argv);
+
+// --report FILE.html, the interactive page of a command's result.
+void AddReportOption(CLI::App& command, std::string* path);
+
+// Stamps `result` with its kind and run (report/run_info.h), then writes it as JSON to
+// `json_path` and as an HTML report to `report_path`, each only when not empty.
+void WriteResult(const std::string& kind, const std::string& input, nlohmann::json result,
+                 const std::string& json_path, const std::string& report_path);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);

@@ -5,7 +5,7 @@
 #include "command.h"
 #include "frictune/identify/comparison.h"
 #include "frictune/report/comparison_report.h"
-#include "frictune/report/output_file.h"
+#include "frictune/report/curves_json.h"
 #include "identifier_options.h"
 
 namespace frictune::cli {
@@ -36,12 +36,14 @@ int RunCompare(CompareOptions options) {
             << data.CountPositive() << " positive, " << data.CountNegative()
             << " negative speeds), seed " << settings.pipeline.ga.seed << "\n\n"
             << FormatComparisonTable(comparison);
-  if (!settings.json_path.empty()) {
-    nlohmann::json json = ComparisonToJson(comparison);
-    json["data"] = data.source;
-    json["seed"] = settings.pipeline.ga.seed;
-    WriteFileAtomically(settings.json_path, json.dump(2) + "\n");
+  nlohmann::json json = ComparisonToJson(comparison);
+  json["data"] = data.source;
+  json["seed"] = settings.pipeline.ga.seed;
+  json["measurements"] = MeasurementsJson(data);
+  for (std::size_t i = 0; i < comparison.fits.size(); ++i) {
+    AddFitCurves(comparison.fits[i], data, &json["fits"][i]);
   }
+  WriteResult("compare", data.source, json, settings.json_path, settings.report_path);
   return 0;
 }
 
@@ -59,7 +61,7 @@ void AddCompareCommand(CLI::App& app, Runner* runner) {
       "stopped in a local minimum or ran out of budget; trust the best.\n"
       "Method strings are those of 'frictune identify --method'.\n"
       "\nExample:\n  frictune compare data/table2_n100.csv --methods ga,ga+ceres,separable "
-      "--json compare.json");
+      "--json compare.json --report compare.html");
   command->add_option("--methods", options->methods, "Comma-separated methods")
       ->capture_default_str();
   AddIdentifierOptions(*command, &options->settings);

@@ -18,6 +18,7 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
                      "vs in [min|speed|/10, 2 max|speed|], sigma in [0, 2 max|torque|/max|speed|]");
   AddDriveOptions(command, &settings->drive);
   command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
+  AddReportOption(command, &settings->report_path);
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
   const std::string ga = "GA (ga)";

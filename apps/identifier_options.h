@@ -20,10 +20,11 @@ struct IdentifierSettings {
   std::vector<std::string> bounds;  // NAME=LOWER:UPPER
   PipelineOptions pipeline;
   std::string json_path;
+  std::string report_path;
   bool quiet = false;
 };
 
-// Adds DATA.csv, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and NLopt
+// Adds DATA.csv, --bound, the drive, --seed, --json, --report, --quiet and the GA, Ceres and NLopt
 // options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 

@@ -4,9 +4,9 @@
 
 #include "command.h"
 #include "frictune/identify/pipeline.h"
+#include "frictune/report/curves_json.h"
 #include "frictune/report/fit_json.h"
 #include "frictune/report/fit_table.h"
-#include "frictune/report/output_file.h"
 #include "identifier_options.h"
 
 namespace frictune::cli {
@@ -41,13 +41,12 @@ int RunIdentify(IdentifyOptions options) {
             << "method: " << options.method << " (" << GaSummary(options.method, settings)
             << "seed " << settings.pipeline.ga.seed << ")\n\n"
             << FormatFitTable(fit, data.MeanAbsTorque());
-  if (!settings.json_path.empty()) {
-    nlohmann::json json = FitToJson(fit);
-    json["data"] = data.source;
-    json["seed"] = settings.pipeline.ga.seed;
-    json["cost_history"] = fit.cost_history;
-    WriteFileAtomically(settings.json_path, json.dump(2) + "\n");
-  }
+  nlohmann::json json = FitToJson(fit);
+  json["data"] = data.source;
+  json["seed"] = settings.pipeline.ga.seed;
+  json["measurements"] = MeasurementsJson(data);
+  AddFitCurves(fit, data, &json);
+  WriteResult("identify", data.source, json, settings.json_path, settings.report_path);
   return 0;
 }
 
@@ -69,7 +68,8 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
       "  nlopt:ALGORITHM  any NLopt algorithm, e.g. nlopt:LN_BOBYQA, nlopt:LD_LBFGS\n"
       "  ga+ceres, ga+nlopt:ALGORITHM, separable+ceres, ...\n"
       "\nExamples:\n  frictune identify data/table2_n100.csv --method separable\n"
-      "  frictune identify data/example_sweep.csv --method ga+ceres --seed 3 --json fit.json");
+      "  frictune identify data/example_sweep.csv --method ga+ceres --seed 3 --json fit.json\n"
+      "  frictune identify data/example_sweep.csv --report fit.html");
   command->add_option("--method", options->method,
                       "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
       ->capture_default_str();

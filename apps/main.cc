@@ -7,19 +7,22 @@
 #include <CLI/CLI.hpp>
 
 #include "command.h"
+#include "frictune/report/run_info.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "frictune: identify, diagnose and compensate friction in electromechanical joints.\n"
       "Run 'frictune COMMAND --help' for the options of one command."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "frictune 0.1.0");
+  app.set_version_flag("--version", std::string("frictune ") + frictune::FrictuneVersion());
 
   frictune::cli::Runner runner;
   frictune::cli::AddIdentifyCommand(app, &runner);
   frictune::cli::AddCompareCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
   frictune::cli::AddSimulateCommand(app, &runner);
+  frictune::cli::AddReportCommand(app, &runner);
+  frictune::cli::SetCommandLine(argc, argv);
 
   try {
     app.parse(argc, argv);

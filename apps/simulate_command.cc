@@ -21,6 +21,7 @@ struct SimulateOptions {
   std::vector<std::pair<std::string, std::string>> flags;
   std::vector<std::string> overrides;
   std::string json_path;
+  std::string report_path;
   std::string csv_path;
 };
 
@@ -63,10 +64,9 @@ int RunSimulate(const SimulateOptions& options) {
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));
   }
-  if (!options.json_path.empty()) {
-    WriteFileAtomically(options.json_path,
-                        SimulationResultToJson(config, result).dump(2) + "\n");
-  }
+  nlohmann::json json = SimulationResultToJson(config, result);
+  json["trajectory"] = TrajectoryToJson(result.trajectory);
+  WriteResult("simulate", options.config_path, json, options.json_path, options.report_path);
   PrintMetrics(config, result);
   return 0;
 }
@@ -82,7 +82,8 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
       "metrics. Settings: built-in defaults (data/picking_manipulator.json documents each),\n"
       "then --config, then the flags below, then --set KEY=VALUE.\n"
       "Example (the paper's Figure 7 scenario, 1.5 kg payload):\n"
-      "  frictune simulate --controller anftsm --load 1.5 --csv fig7.csv --json fig7.json");
+      "  frictune simulate --controller anftsm --load 1.5 --csv fig7.csv --json fig7.json\n"
+      "  frictune simulate --load 1.5 --report fig7.html");
   command->add_option("--config", options->config_path,
                       "Configuration JSON (same keys as data/picking_manipulator.json)")
       ->check(CLI::ExistingFile);
@@ -131,7 +132,9 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
   command->add_option("--set", options->overrides,
                       "KEY=VALUE for any configuration key, e.g. --set plant.arm_mass=1.4")
       ->allow_extra_args(false);
-  command->add_option("--json", options->json_path, "Write metrics and settings as JSON");
+  command->add_option("--json", options->json_path,
+                      "Write metrics, settings and the time series as JSON");
+  AddReportOption(*command, &options->report_path);
   command->add_option("--csv", options->csv_path,
                       "Write the time series: t, x_d, x, e, s, current, u_hat, torques");
   command->callback([options, runner] { *runner = [options] { return RunSimulate(*options); }; });

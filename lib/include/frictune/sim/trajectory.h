@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace frictune {
 
 // One control sample of a closed-loop run: the state at the sample instant and the
@@ -27,5 +29,9 @@ using Trajectory = std::vector<TrajectorySample>;
 // CSV with a header line: t,x_d,x,e,s,current,u_hat,motor_torque,equilibrator_torque,
 // gravity_torque,friction_torque,disturbance_torque (SI units, as above).
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
+
+// The same columns as JSON, one array per column under its CSV name:
+// {"t": [...], "x_d": [...], ..., "disturbance_torque": [...]}.
+nlohmann::json TrajectoryToJson(const Trajectory& trajectory);
 
 }  // namespace frictune
