@@ -110,6 +110,9 @@ const FrictuneReport = (() => {
     };
   }
 
+  // A log axis passes null for its unlabelled minor ticks.
+  function tickLabels(u, ticks) { return ticks.map((v) => (v === null ? "" : format(v))); }
+
   function chartWidth() { return Math.max(480, Math.min(1100, document.body.clientWidth - 48)); }
 
   function makeChart(spec, data, host, symlog) {
@@ -136,8 +139,8 @@ const FrictuneReport = (() => {
       height: spec.height || 320,
       scales: { x: xScale, y: yScale },
       series,
-      axes: [{ label: spec.x.label, values: (u, ticks) => ticks.map(format) },
-             { label: spec.y.label, size: 70, values: (u, ticks) => ticks.map(format) }],
+      axes: [{ label: spec.x.label, values: tickLabels },
+             { label: spec.y.label, size: 70, values: tickLabels }],
       cursor: { drag: { x: true, y: true, uni: 40 } },
       legend: { live: true },
       plugins: spec.bands && spec.bands.length ? [bandsPlugin(spec.bands)] : [],
