@@ -9,6 +9,7 @@ endfunction()
 
 frictune_add_benchmark(simulate_benchmark simulate_benchmark.cc)
 frictune_add_benchmark(identify_methods_benchmark identify_methods_benchmark.cc)
+frictune_add_benchmark(report_benchmark report_benchmark.cc)
 
 frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
 

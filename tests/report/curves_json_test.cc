@@ -30,7 +30,6 @@ TEST(CurvesJson, ResidualsOfTheTrueModelOnNoiseFreeDataAreZero) {
   ASSERT_EQ(json["curves"]["residual"].size(), data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
     EXPECT_NEAR(json["curves"]["residual"][i].get<double>(), 0.0, 1e-12) << i;
-    EXPECT_NEAR(json["curves"]["model_torque"][i].get<double>(), data.torque[i], 1e-12) << i;
   }
   EXPECT_EQ(json["cost_history"], nlohmann::json({3.0, 2.0, 1.0}));
   EXPECT_EQ(json["parameter_names"][0], "Fc_pos");

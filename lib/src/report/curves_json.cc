@@ -51,15 +51,13 @@ nlohmann::json MeasurementsJson(const Measurements& data) {
 }
 
 void AddFitCurves(const Fit& fit, const Measurements& data, nlohmann::json* fit_json) {
-  std::vector<double> model(data.size()), residual(data.size());
+  std::vector<double> residual(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
-    model[i] = ModelTorque(fit, data.speed[i]);
-    residual[i] = data.torque[i] - model[i];  // eq. (28)
+    residual[i] = data.torque[i] - ModelTorque(fit, data.speed[i]);  // eq. (28)
   }
   (*fit_json)["parameter_names"] = StribeckParameters::Names();
   (*fit_json)["cost_history"] = fit.cost_history;
-  (*fit_json)["curves"] = {{"model_torque", model},
-                           {"residual", residual},
+  (*fit_json)["curves"] = {{"residual", residual},
                            {"positive", BranchCurve(fit, data, 1.0)},
                            {"negative", BranchCurve(fit, data, -1.0)}};
 }

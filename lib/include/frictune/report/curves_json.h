@@ -16,8 +16,8 @@ nlohmann::json MeasurementsJson(const Measurements& data);
 // Adds to the identify object `fit_json` of `fit` (fitted to `data`):
 //   "parameter_names"  the parameters in eq. (27) order (a JSON object is unordered),
 //   "cost_history"     best J_e after each generation or iteration, where recorded,
-//   "curves"           {"model_torque": [...], "residual": [...]} at every row, and the
-//                      model on a speed grid spanning each branch's data,
+//   "curves"           {"residual": [...]} (eq. 28) at every row, and the model on a
+//                      speed grid spanning each branch's data,
 //                      "positive"/"negative": {"speed": [...], "torque": [...]} (empty
 //                      for a branch without data).
 void AddFitCurves(const Fit& fit, const Measurements& data, nlohmann::json* fit_json);

@@ -92,6 +92,28 @@ const FrictuneReport = (() => {
     return uPlot.join(tables);
   }
 
+  // Measured points as small squares, one fillRect each: uPlot's own markers (a path of
+  // arcs) take seconds for 30,000 points, squares a few milliseconds.
+  function drawPoints(u, spec) {
+    const ctx = u.ctx;
+    const side = Math.max(2, Math.round(4 * uPlot.pxRatio));
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(u.bbox.left, u.bbox.top, u.bbox.width, u.bbox.height);
+    ctx.clip();
+    spec.series.forEach((s, i) => {
+      if (!s.points || !u.series[i + 1].show) return;
+      ctx.fillStyle = s.color || color(i);
+      const xs = u.data[0], ys = u.data[i + 1];
+      for (let j = 0; j < xs.length; ++j) {
+        if (ys[j] === null || ys[j] === undefined) continue;
+        const px = u.valToPos(xs[j], "x", true), py = u.valToPos(ys[j], "y", true);
+        ctx.fillRect(px - side / 2, py - side / 2, side, side);
+      }
+    });
+    ctx.restore();
+  }
+
   function bandsPlugin(bands) {
     return {
       hooks: {
@@ -126,7 +148,7 @@ const FrictuneReport = (() => {
         dash: s.dash,
         spanGaps: !s.points,
         paths: s.points ? () => null : undefined,
-        points: s.points ? { show: true, size: 5, fill: stroke, stroke } : { show: false },
+        points: { show: false },
         value: (u, v) => format(v),
       });
     });
@@ -144,7 +166,7 @@ const FrictuneReport = (() => {
       cursor: { drag: { x: true, y: true, uni: 40 } },
       legend: { live: true },
       plugins: spec.bands && spec.bands.length ? [bandsPlugin(spec.bands)] : [],
-      hooks: { draw: [onDraw] },
+      hooks: { draw: [(u) => drawPoints(u, spec), onDraw] },
     };
     return new uPlot(options, data, host);
   }

@@ -1,7 +1,7 @@
 // identify: one fit. Reads the identify JSON (method, params, units, bounds, cost, rms,
 // uncertainty, stages, notes, cost_history, parameter_names) and what a report adds to
-// it: measurements {speed, torque, mean_abs_torque} and curves {model_torque, residual,
-// positive {speed, torque}, negative {speed, torque}}.
+// it: measurements {speed, torque, mean_abs_torque} and curves {residual, positive
+// {speed, torque}, negative {speed, torque}}.
 "use strict";
 
 // Charts and tables of a fit, shared with the compare page.
