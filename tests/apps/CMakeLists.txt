@@ -1,1 +1,1 @@
-target_sources(frictune_tests PRIVATE cli_test.cc simulate_cli_test.cc)
+target_sources(frictune_tests PRIVATE cli_test.cc simulate_cli_test.cc report_cli_test.cc)
