@@ -18,6 +18,8 @@ std::string& StoredCommandLine() {
 
 }  // namespace
 
+// Shown in a report's header so that a reader can run the command again: arguments with
+// spaces or shell characters are quoted.
 void SetCommandLine(int argc, char** argv) {
   std::string line = "frictune";
   for (int i = 1; i < argc; ++i) {
