@@ -47,6 +47,17 @@ TEST(HtmlReport, PageIsSelfContained) {
   EXPECT_EQ(page.find("<link"), std::string::npos);
 }
 
+TEST(HtmlReport, TitleNamesTheKindAndTheInputEscaped) {
+  EXPECT_NE(RenderHtmlReport({Result("identify")}).find("<title>frictune identify: data.csv</title>"),
+            std::string::npos);
+  nlohmann::json result = {{"value", 1.0}};
+  StampRun("simulate", "frictune simulate", "", &result);
+  EXPECT_NE(RenderHtmlReport({result}).find("<title>frictune simulate</title>"), std::string::npos);
+  StampRun("identify", "frictune identify", "a<b>.csv", &result);
+  EXPECT_NE(RenderHtmlReport({result}).find("<title>frictune identify: a&lt;b&gt;.csv</title>"),
+            std::string::npos);
+}
+
 TEST(HtmlReport, DataCannotCloseItsScriptElement) {
   nlohmann::json result = Result("identify");
   result["note"] = "</script><script>alert(1)</script><!--";

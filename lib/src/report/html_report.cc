@@ -102,9 +102,9 @@ std::string RenderHtmlReport(const std::vector<nlohmann::json>& results) {
   nlohmann::json data = results;
   RoundSeries(&data);
 
-  const nlohmann::json& run = results.front().value("run", nlohmann::json::object());
-  const std::string title =
-      "frictune " + kind + (run.contains("input") ? ": " + run.value("input", "") : "");
+  const nlohmann::json run = results.front().value("run", nlohmann::json::object());
+  const std::string input = run.value("input", "");
+  const std::string title = "frictune " + kind + (input.empty() ? "" : ": " + input);
   std::string page;
   page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
