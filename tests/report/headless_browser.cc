@@ -80,8 +80,8 @@ BrowserRun OpenInBrowser(const std::string& html_path, const std::string& screen
   const std::string log = std::string(profile) + "/stderr.txt";
   const std::string command =
       "'" + chromium + "' --headless --no-sandbox --disable-gpu --no-first-run "
-      "--disable-extensions --disable-background-networking --hide-scrollbars "
-      "--user-data-dir=" + profile + " --window-size=1200,1600 --enable-logging=stderr --v=0 "
+      "--disable-extensions --disable-background-networking --disable-dev-shm-usage "
+      "--hide-scrollbars --user-data-dir=" + profile + " --window-size=1200,1600 --enable-logging=stderr --v=0 "
       "--screenshot='" + screenshot_path + "' --dump-dom 'file://" +
       std::filesystem::absolute(html_path).string() + "' 2>'" + log + "'";
   std::string dom;

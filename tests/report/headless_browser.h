@@ -22,8 +22,9 @@ struct BrowserRun {
 // else chromium or chromium-browser on PATH; empty when there is none.
 std::string FindChromium();
 
-// Loads `html_path` in headless Chromium (sandbox off, so it runs as root in CI) with a
-// fresh profile, writes a 1200 x 1600 screenshot to `screenshot_path` and reads the DOM.
+// Loads `html_path` in headless Chromium with a fresh profile (sandbox off, so it runs as
+// root in CI; shared memory in /tmp, as a container's /dev/shm may be tiny), writes a
+// 1200 x 1600 screenshot to `screenshot_path` and reads the DOM.
 BrowserRun OpenInBrowser(const std::string& html_path, const std::string& screenshot_path);
 
 // Share of the screenshot's pixels that differ from its top-left pixel (the page
