@@ -99,6 +99,7 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
                    "Negate the torque (or current) column: for drives that record the\n"
                    "opposite sign convention (negative torque at positive speed)");
   command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
+  AddReportOption(command, &settings->report_path);
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")

@@ -23,11 +23,12 @@ struct IdentifierSettings {
   std::string effects;              // --add EFFECT[,EFFECT...]
   PipelineOptions pipeline;
   std::string json_path;
+  std::string report_path;
   bool quiet = false;
 };
 
-// Adds DATA.csv, --add, --bound, the drive, --flip-sign, --seed, --json, --quiet and the
-// GA, Ceres and NLopt options.
+// Adds DATA.csv, --add, --bound, the drive, --flip-sign, --seed, --json, --report, --quiet
+// and the GA, Ceres and NLopt options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // After parsing, for the methods chosen: a GA too small for its islands is a usage error
