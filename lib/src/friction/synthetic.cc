@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "frictune/data/parse_number.h"
 #include "frictune/validation.h"
 
 namespace frictune {
@@ -87,7 +88,179 @@ void Validate(const SyntheticMotion& m) {
   RequireFinite("temperature_end", m.temperature_end);
   if (m.loads.empty()) throw std::invalid_argument("the motion has no payloads");
   for (double load : m.loads) RequireAtLeast("load", load, 0.0);
-  for (const std::string& column : m.columns) {
+  CheckSyntheticColumns(m.columns);
+}
+
+// The sizes of a whole motion (every payload's pass) that default effect sizes scale to.
+struct MotionSizes {
+  double max_speed = 0.0, position_span = 0.0, max_acceleration = 0.0, max_load = 0.0;
+};
+
+MotionSizes SizesOf(const SyntheticMotion& motion) {
+  Validate(motion);
+  const Motion pass = Trace(motion);
+  MotionSizes sizes;
+  double position = motion.start_position, low = position, high = position;
+  for (std::size_t repeat = 0; repeat < motion.loads.size(); ++repeat) {
+    for (std::size_t k = 0; k < pass.speed.size(); ++k) {
+      sizes.max_speed = std::max(sizes.max_speed, std::abs(pass.speed[k]));
+      sizes.max_acceleration = std::max(sizes.max_acceleration, std::abs(pass.acceleration[k]));
+      position += pass.speed[k] * motion.sample_time;
+      low = std::min(low, position);
+      high = std::max(high, position);
+    }
+  }
+  sizes.position_span = high - low;
+  for (double load : motion.loads) sizes.max_load = std::max(sizes.max_load, load);
+  return sizes;
+}
+
+// The default values of one effect's parameters, in its layout order (synthetic.h).
+std::vector<double> DefaultEffectValues(const Effect& effect, const double* base,
+                                        const MotionSizes& sizes) {
+  using S = StribeckParameters;
+  const double fc[2] = {base[S::kFcPos], base[S::kFcNeg]};
+  const double sigma[2] = {base[S::kSigmaPos], base[S::kSigmaNeg]};
+  const double fc_bar = 0.5 * (fc[0] + fc[1]);
+  const double fs_bar = 0.5 * (base[S::kFsPos] + base[S::kFsNeg]);
+  const double sigma_bar = 0.5 * (sigma[0] + sigma[1]);
+  const double v_max = std::max(sizes.max_speed, 1e-9);
+  switch (effect.kind) {
+    case EffectKind::kStribeckExponent:
+      return {1.0, 1.0};
+    case EffectKind::kQuadraticViscous: {
+      std::vector<double> values;
+      for (int b = 0; b < 2; ++b) values.push_back(0.1 * (fc[b] + sigma[b] * v_max) / (v_max * v_max));
+      return values;
+    }
+    case EffectKind::kPositionRipple: {
+      std::vector<double> values = {sizes.position_span > 0.0 ? sizes.position_span / 10.0
+                                                              : 2.0 * M_PI / 50.0};
+      for (int k = 1; k <= effect.harmonics; ++k) {
+        values.push_back(0.05 * fc_bar / k);
+        values.push_back(0.03 * fc_bar / k);
+      }
+      return values;
+    }
+    case EffectKind::kTemperature:
+      return {-0.002 * fc_bar, -0.01 * sigma_bar};
+    case EffectKind::kLoadDependent: {
+      const double load = std::max(sizes.max_load, 1.0);
+      return {0.3 * fc_bar / load, 0.3 * fs_bar / load};
+    }
+    case EffectKind::kInertia:
+      return {0.2 * fc_bar / std::max(sizes.max_acceleration, 1.0)};
+    case EffectKind::kLugre: {
+      const double sigma0 = fs_bar / 1e-3;
+      return {sigma0, sigma0 * 1e-3};
+    }
+  }
+  return {};
+}
+
+// The parameters of one effect alone, in its layout order.
+std::vector<std::string> EffectParameterNames(const Effect& effect) {
+  const std::vector<std::string> names = FrictionModel({effect}).ParameterNames();
+  return {names.begin() + StribeckParameters::kSize, names.end()};
+}
+
+}  // namespace
+
+ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
+                                      const std::vector<Effect>& effects,
+                                      const SyntheticMotion& motion) {
+  const MotionSizes sizes = SizesOf(motion);
+  ParameterizedModel result;
+  result.notes = base.notes;
+  result.model = base.model;
+  std::vector<std::pair<std::string, double>> values;
+  const std::vector<std::string> base_names = base.model.ParameterNames();
+  for (std::size_t i = 0; i < base_names.size(); ++i) values.emplace_back(base_names[i], base.params[i]);
+  for (Effect effect : effects) {
+    if (effect.kind == EffectKind::kTemperature && !std::isfinite(effect.reference_temperature)) {
+      effect.reference_temperature = 0.5 * (motion.temperature_start + motion.temperature_end);
+    }
+    result.model = result.model.With(effect);
+    const std::vector<double> defaults = DefaultEffectValues(effect, base.params.data(), sizes);
+    const std::vector<std::string> names = EffectParameterNames(effect);
+    for (std::size_t i = 0; i < names.size(); ++i) values.emplace_back(names[i], defaults[i]);
+  }
+  // The model keeps its effects in canonical order: place every value by name.
+  for (const std::string& name : result.model.ParameterNames()) {
+    for (const auto& [known, value] : values) {
+      if (known == name) result.params.push_back(value);
+    }
+  }
+  return result;
+}
+
+HiddenEffect ParseHiddenEffect(const std::string& specification) {
+  const auto colon = specification.find(':');
+  const std::string name = specification.substr(0, colon);
+  HiddenEffect hidden;
+  Effect probe = ParseEffect(name);
+  // Any parameter the effect can have, whatever its options (the most ripple harmonics).
+  probe.harmonics = 8;
+  const std::vector<std::string> possible = EffectParameterNames(probe);
+  std::string options;
+  if (colon != std::string::npos) {
+    std::size_t begin = colon + 1;
+    while (true) {
+      const std::size_t end = specification.find(',', begin);
+      const std::string item = specification.substr(begin, end - begin);
+      const auto equals = item.find('=');
+      const std::string key = item.substr(0, equals);
+      if (std::find(possible.begin(), possible.end(), key) == possible.end()) {
+        options += (options.empty() ? "" : ",") + item;
+      } else {
+        double value = 0.0;
+        if (ParseNumber(item.substr(equals + 1), &value) != NumberParse::kOk) {
+          throw std::invalid_argument("effect '" + specification + "': '" + item +
+                                      "' is not of the form PARAMETER=NUMBER");
+        }
+        for (const auto& [given, unused] : hidden.values) {
+          if (given == key) {
+            throw std::invalid_argument("effect '" + specification + "' sets " + key + " twice");
+          }
+        }
+        hidden.values.emplace_back(key, value);
+      }
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
+  }
+  hidden.effect = ParseEffect(options.empty() ? name : name + ":" + options);
+  const std::vector<std::string> names = EffectParameterNames(hidden.effect);
+  for (const auto& [key, value] : hidden.values) {
+    if (std::find(names.begin(), names.end(), key) == names.end()) {
+      std::string list;
+      for (const std::string& known : names) list += (list.empty() ? "" : ", ") + known;
+      throw std::invalid_argument("effect '" + specification + "': " + key +
+                                  " is not a parameter of " + EffectSpecification(hidden.effect) +
+                                  " (its parameters: " + list + ")");
+    }
+  }
+  return hidden;
+}
+
+ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
+                                     const std::vector<HiddenEffect>& hidden,
+                                     const SyntheticMotion& motion) {
+  std::vector<Effect> effects;
+  for (const HiddenEffect& item : hidden) effects.push_back(item.effect);
+  ParameterizedModel result = WithDefaultEffects(base, effects, motion);
+  const std::vector<std::string> names = result.model.ParameterNames();
+  for (const HiddenEffect& item : hidden) {
+    for (const auto& [key, value] : item.values) {
+      const auto at = std::find(names.begin(), names.end(), key);
+      result.params[at - names.begin()] = value;
+    }
+  }
+  return result;
+}
+
+void CheckSyntheticColumns(const std::vector<std::string>& columns) {
+  for (const std::string& column : columns) {
     if (column != "time" && column != "position" && column != "temperature" && column != "load" &&
         column != "acceleration") {
       throw std::invalid_argument("unknown column '" + column +
@@ -95,8 +268,6 @@ void Validate(const SyntheticMotion& m) {
     }
   }
 }
-
-}  // namespace
 
 SyntheticMotion::Kind ParseMotionKind(const std::string& name) {
   if (name == "sweep") return SyntheticMotion::Kind::kSweep;

@@ -42,7 +42,55 @@ struct SyntheticMotion {
 Measurements GenerateMeasurements(const ParameterizedModel& truth, const SyntheticMotion& motion,
                                   double noise_sd, std::uint64_t seed);
 
+// Throws std::invalid_argument naming a column GenerateMeasurements cannot write.
+void CheckSyntheticColumns(const std::vector<std::string>& columns);
+
 // "sweep", "sinusoid", "segments", "reversals" and back; throws std::invalid_argument.
 SyntheticMotion::Kind ParseMotionKind(const std::string& name);
+
+// The model `base` (which may carry effects already) with `effects` added, each effect's
+// parameters set to a size a real drive would show, scaled to the base parameters of the
+// branch (Fc, Fs, sigma; the mean of both branches for a shared parameter, written with a
+// bar) and to the motion (peak speed v_max, position span X, peak acceleration a_max,
+// temperatures T_start, T_end, largest payload m_max):
+//   stribeck-exponent  delta = 1 on both branches (Armstrong-Helouvry et al. report 0.5
+//                      to 2; the paper's 2 would hide the effect);
+//   quadratic-viscous  cq = 0.1 (Fc + sigma v_max) / v_max^2: at the peak speed the drag
+//                      adds a tenth of the branch's friction;
+//   position-ripple    P = X / 10 (ten periods along the log; 2 pi / 50 when the motion
+//                      does not move), a_k = 0.05 Fc_bar / k and b_k = 0.03 Fc_bar / k:
+//                      a ripple of about 6 % of the Coulomb torque, falling with k;
+//   temperature        T0 = (T_start + T_end) / 2 unless the effect names its reference,
+//                      kc_temp = -0.002 Fc_bar and kv_temp = -0.01 sigma_bar per degC: the
+//                      viscous term falls by 1 % per degree as the oil thins;
+//   load-dependent     kc_load = 0.3 Fc_bar / m and ks_load = 0.3 Fs_bar / m per kg,
+//                      m = max(m_max, 1 kg): the largest payload adds 30 %;
+//   inertia            J = 0.2 Fc_bar / a, a = max(a_max, 1 rad/s^2): at the peak
+//                      acceleration inertia adds a fifth of the Coulomb torque;
+//   lugre              sigma0 = Fs_bar / 1e-3 rad (the breakaway torque deflects the
+//                      bristles by a milliradian), sigma1 = sigma0 * 1e-3 s (a bristle time
+//                      constant of a millisecond).
+// Parameters of `base` keep their values. Throws std::invalid_argument for an effect
+// already in `base`, or as GenerateMeasurements for a bad motion.
+ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
+                                      const std::vector<Effect>& effects,
+                                      const SyntheticMotion& motion);
+
+// An effect to hide in synthetic data, with values for some of its parameters, as
+// `frictune generate --effect` names it: "NAME[:key=value,...]", each key an option of
+// the effect (harmonics=K, reference=T0) or one of its parameters, e.g.
+// "position-ripple:harmonics=3,ripple_a1=0.2".
+struct HiddenEffect {
+  Effect effect;
+  std::vector<std::pair<std::string, double>> values;  // parameter name -> value
+};
+// Throws std::invalid_argument naming the effect and the bad key or value.
+HiddenEffect ParseHiddenEffect(const std::string& specification);
+
+// WithDefaultEffects for the hidden effects, then each given value in place of its
+// default. Throws as WithDefaultEffects.
+ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
+                                     const std::vector<HiddenEffect>& hidden,
+                                     const SyntheticMotion& motion);
 
 }  // namespace frictune

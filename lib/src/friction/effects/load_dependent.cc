@@ -10,8 +10,9 @@ EffectInfo LoadDependent::Info() {
           "the payload's weight presses on the gear teeth and bearings, and Coulomb and static "
           "friction grow with that normal force",
           {"load"}, "",
-          "Hamon, Gautier and Garrec, IEEE/RSJ IROS 2011 (load-dependent friction of robot "
-          "joints)"};
+          "Bittencourt, Wernholt, Sander-Tavallaey and Brogardh, IEEE/RSJ IROS 2010 (load and "
+          "temperature effects in robot joints); Hamon, Gautier and Garrec, IEEE ICRA 2011 "
+          "(dry friction with load dependence in multi-DOF robots)"};
 }
 
 std::vector<ParameterSpec> LoadDependent::Parameters(const Effect&, const DataScale& scale) {

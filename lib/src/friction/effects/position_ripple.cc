@@ -11,7 +11,9 @@ EffectInfo PositionRipple::Info() {
           "torque that repeats with the joint angle, from cogging, gear-mesh stiffness or an "
           "eccentric bearing",
           {"position"}, "harmonics=K (1 to 8, default 2); the period P is found from the data",
-          "Bona and Indri, IEEE ICRA 2005 (position-dependent friction of robot joints)"};
+          "Jahns and Soong, IEEE Transactions on Industrial Electronics 43(2), 1996 (cogging "
+          "and torque ripple of permanent-magnet drives); Bittencourt et al., IEEE/RSJ IROS "
+          "2010 (friction against joint angle)"};
 }
 
 std::vector<ParameterSpec> PositionRipple::Parameters(const Effect& effect,

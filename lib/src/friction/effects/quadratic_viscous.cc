@@ -7,8 +7,8 @@ EffectInfo QuadraticViscous::Info() {
           "drag that grows with the square of speed, from churning and turbulent flow of the "
           "lubricant",
           {}, "",
-          "Bo and Pavelescu, Wear 82, 1982; Olsson et al., European Journal of Control 4, "
-          "1998 (velocity-dependent friction beyond the linear viscous term)"};
+          "Olsson, Astrom, Canudas de Wit, Gafvert and Lischinsky, European Journal of "
+          "Control 4(3), 1998 (viscous friction F_v |v|^delta_v sgn(v); here delta_v = 2)"};
 }
 
 std::vector<ParameterSpec> QuadraticViscous::Parameters(const Effect&, const DataScale& scale) {

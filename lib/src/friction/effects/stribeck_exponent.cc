@@ -8,8 +8,8 @@ EffectInfo StribeckExponent::Info() {
           "the fall from static to Coulomb friction is sharper or slower than the Gaussian "
           "shape the paper assumes (delta = 2)",
           {}, "",
-          "Armstrong-Helouvry, Dupont and Canudas de Wit, Automatica 30(7), 1994 (exponents "
-          "0.5 to 2 reported)"};
+          "Armstrong-Helouvry, Dupont and Canudas de Wit, Automatica 30(7), 1994 (Stribeck "
+          "curves with exponents from 0.5 to 2); Bo and Pavelescu, Wear 82(3), 1982"};
 }
 
 std::vector<ParameterSpec> StribeckExponent::Parameters(const Effect&, const DataScale&) {

@@ -10,8 +10,9 @@ EffectInfo Temperature::Info() {
           "the lubricant's viscosity falls as the gearbox warms, so the viscous and Coulomb "
           "friction change with temperature",
           {"temperature"}, "reference=T0 [degC] (default: the data's mean temperature)",
-          "Carlson, Robertsson and Johansson, IEEE/ASME Transactions on Mechatronics 20(6), "
-          "2015 (friction of robot joints against temperature)"};
+          "Bittencourt, Wernholt, Sander-Tavallaey and Brogardh, IEEE/RSJ IROS 2010 (an "
+          "extended friction model with load and temperature effects in robot joints); Simoni, "
+          "Beschi, Legnani and Visioli, Robotica 35(12), 2017 (temperature in joint friction)"};
 }
 
 std::vector<ParameterSpec> Temperature::Parameters(const Effect&, const DataScale& scale) {

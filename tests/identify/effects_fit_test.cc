@@ -1,0 +1,306 @@
+// Every effect of the library identified on synthetic data whose truth is known: the
+// statistical contract of the fit (coverage of the 95 % intervals, RMS at the noise), the
+// "error falls" story, combinations, an effect of zero size and one the data cannot see.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "frictune/data/speed_sweep.h"
+#include "frictune/friction/synthetic.h"
+#include "frictune/identify/model_data.h"
+#include "frictune/identify/pipeline.h"
+#include "test_support.h"
+
+namespace frictune {
+namespace {
+
+// A motion of about 300 rows that makes the effect's signal vary: small enough for a
+// dozen fits per effect in seconds, large enough that the RMS of one fit lies within
+// about 4 % (one standard deviation, 1/sqrt(2N)) of the noise.
+SyntheticMotion MotionFor(const std::string& effect) {
+  SyntheticMotion motion;
+  motion.speeds = ParseSpeedSweep("log:0.02:5:50");
+  motion.samples_per_speed = 3;
+  if (effect == "temperature") {
+    motion.temperature_start = 20.0;
+    motion.temperature_end = 60.0;
+  } else if (effect == "load-dependent") {
+    motion.samples_per_speed = 1;
+    motion.loads = {0.0, 5.0, 10.0};
+  } else if (effect == "position-ripple") {
+    // 15 samples 20 ms apart at each of 20 speeds: about 2 rad of travel, ten periods.
+    motion.speeds = ParseSpeedSweep("log:0.05:2:10");
+    motion.samples_per_speed = 15;
+    motion.sample_time = 0.02;
+  } else if (effect == "inertia") {
+    motion.kind = SyntheticMotion::Kind::kSinusoid;
+    motion.peak_speed = 2.0;
+    motion.frequency = 0.5;
+    motion.duration = 3.0;
+    motion.sample_time = 0.01;
+  } else if (effect == "lugre") {
+    // Three reversals at 8 rad/s^2, 5 ms apart.
+    motion.kind = SyntheticMotion::Kind::kReversals;
+    motion.peak_speed = 2.0;
+    motion.frequency = 1.0;
+    motion.duration = 1.5;
+    motion.sample_time = 5e-3;
+  }
+  return motion;
+}
+
+// The paper's Table 2 with `effects` at WithDefaultEffects' sizes times `size` (the ripple
+// period kept: the motion sets it).
+ParameterizedModel Truth(const std::string& effects, const SyntheticMotion& motion,
+                         double size = 1.0) {
+  ParameterizedModel truth = WithDefaultEffects(PaperTable2Model(), ParseEffectList(effects), motion);
+  const std::vector<std::string> names = truth.model.ParameterNames();
+  for (std::size_t i = StribeckParameters::kSize; i < names.size(); ++i) {
+    if (names[i] != "ripple_period") truth.params[i] *= size;
+  }
+  return truth;
+}
+
+// A small GA: it only has to land Ceres in the optimum's basin. For a static model 2 400
+// evaluations do (the deceptive minimum of the Table 2 sweep at Fc_pos = 0 costs 40 times
+// the optimum, and every effect parameter but the exponent and the ripple period enters
+// linearly); LuGre's stiffness couples every parameter, and its basin needs a GA of 100
+// over 300 generations (measured: 40 x 60 ends at an RMS 25 times the noise). The
+// coverage test below fails if a budget is too small.
+PipelineOptions SmallBudget(const std::string& effect = "") {
+  PipelineOptions options;
+  const bool dynamic = effect == "lugre";
+  options.ga.population = dynamic ? 100 : 40;
+  options.ga.generations = dynamic ? 300 : 60;
+  options.ga.islands = 2;
+  options.ga.migration_interval = 20;
+  options.ga.threads = 1;
+  return options;
+}
+
+Fit Identify(const std::string& method, const Measurements& data, const std::string& effects,
+             const PipelineOptions& options) {
+  const FrictionModel model(effects.empty() ? std::vector<Effect>{} : ParseEffectList(effects));
+  const DataScale scale = ScaleOf(data);
+  const IdentificationPipeline pipeline(method, options);
+  return pipeline.Identify(data, model, scale, DefaultBounds(model, scale));
+}
+
+// Coverage of the 95 % intervals over draws that vary the seed, the effect's size (x1 and
+// x1.5) and the noise (0.02 and 0.05 N*m, about 0.3 % and 0.8 % of the torque). The
+// contract, "every parameter within its interval in at least 90 % of draws", is checked in
+// the form ten draws can decide without failing by chance:
+//   - pooled over parameters and draws, at least 90 % covered: with 95 % intervals the
+//     share has mean 0.95 and, over 10 draws of 10 to 14 parameters, a standard deviation
+//     near 0.02, so 0.90 is 2.5 standard deviations below;
+//   - per parameter, at most 3 misses in 10: a biased parameter is caught, while 4 or more
+//     misses happen by chance with probability 0.1 %.
+// The interval is value +- t * standard error, also for a parameter flagged only because
+// its interval is wide (Fc_neg of Table 2, 0.31 N*m, is barely seen above 0.02 rad/s);
+// a parameter without a standard error (on a bound, rank deficient) counts as a miss.
+// RMS: within 10 % of the noise on average over the draws (the mean of ten has a standard
+// deviation near 1.5 %), and within 20 % in each draw (five standard deviations).
+void CheckCoverage(const std::string& effect, const std::string& method) {
+  const SyntheticMotion motion = MotionFor(effect);
+  constexpr int kDraws = 10;
+  int pairs = 0, covered = 0;
+  double rms_ratio_sum = 0.0;
+  std::vector<int> misses;
+  std::vector<std::string> names;
+  for (int draw = 0; draw < kDraws; ++draw) {
+    const double size = draw % 2 == 0 ? 1.0 : 1.5;
+    const double noise = (draw / 2) % 2 == 0 ? 0.02 : 0.05;
+    const ParameterizedModel truth = Truth(effect, motion, size);
+    const Measurements data = GenerateMeasurements(truth, motion, noise, 100 + draw);
+    PipelineOptions options = SmallBudget(effect);
+    options.ga.seed = 7 + draw;
+    const Fit fit = Identify(method, data, effect, options);
+    SCOPED_TRACE(method + " on " + effect + ", draw " + std::to_string(draw));
+    ASSERT_TRUE(fit.uncertainty.has_value());
+    ASSERT_EQ(fit.params.size(), truth.params.size());
+    EXPECT_NEAR(fit.rms / noise, 1.0, 0.20);
+    rms_ratio_sum += fit.rms / noise;
+    names = fit.layout.Names();
+    misses.resize(names.size(), 0);
+    for (std::size_t i = 0; i < truth.params.size(); ++i) {
+      const ParameterUncertainty& u = fit.uncertainty->parameters[i];
+      const double half = fit.uncertainty->t_quantile * u.standard_error;
+      const bool hit = std::isfinite(half) && std::abs(fit.params[i] - truth.params[i]) <= half;
+      ++pairs;
+      covered += hit;
+      if (!hit) {
+        ++misses[i];
+        std::cout << "  miss: " << effect << " " << method << " draw " << draw << " " << names[i]
+                  << " true " << truth.params[i] << " fit " << fit.params[i] << " +- " << half
+                  << (u.reason.empty() ? "" : " (" + u.reason + ")") << "\n";
+      }
+    }
+  }
+  EXPECT_NEAR(rms_ratio_sum / kDraws, 1.0, 0.10);
+  EXPECT_GE(static_cast<double>(covered) / pairs, 0.90) << covered << " of " << pairs;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_LE(misses[i], 3) << names[i] << " missed in " << misses[i] << " of " << kDraws;
+  }
+}
+
+class EffectFitTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EffectFitTest, GaCeresCoversTheTruthAndReachesTheNoise) {
+  if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
+  CheckCoverage(GetParam(), "ga+ceres");
+}
+
+TEST_P(EffectFitTest, SeparableCoversTheTruthAndReachesTheNoise) {
+  if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
+  const FrictionModel model(ParseEffectList(GetParam()));
+  if (!SeparableInapplicability(model).empty()) {
+    // Where it does not apply it says so, and the pipeline refuses it.
+    const SyntheticMotion motion = MotionFor(GetParam());
+    const Measurements data = GenerateMeasurements(Truth(GetParam(), motion), motion, 0.02, 1);
+    EXPECT_THROW(Identify("separable", data, GetParam(), SmallBudget()), std::invalid_argument);
+    return;
+  }
+  CheckCoverage(GetParam(), "separable");
+}
+
+// The error falls: the base model alone leaves an RMS clearly above the noise on data
+// with the effect (its default size: what a real drive shows), and adding the effect
+// brings it to the noise.
+TEST_P(EffectFitTest, AddingTheMissingEffectBringsTheErrorDownToTheNoise) {
+  const std::string effect = GetParam();
+  const SyntheticMotion motion = MotionFor(effect);
+  const double noise = 0.02;
+  const Measurements data = GenerateMeasurements(Truth(effect, motion), motion, noise, 5);
+  const std::string method = FrictionModel(ParseEffectList(effect)).IsDynamic() ? "ga+ceres"
+                                                                                  : "separable";
+  const Fit base = Identify("separable", data, "", SmallBudget());
+  const Fit with = Identify(method, data, effect, SmallBudget(effect));
+  EXPECT_GT(base.rms, 1.5 * noise) << "base model on " << effect;
+  EXPECT_NEAR(with.rms / noise, 1.0, 0.10) << "with " << effect;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryEffect, EffectFitTest,
+                         ::testing::Values("stribeck-exponent", "quadratic-viscous",
+                                           "position-ripple", "temperature", "load-dependent",
+                                           "inertia", "lugre"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
+// Two and three effects together fit to the noise, and naming them in another order gives
+// the same optimum: the model keeps its canonical order.
+TEST(EffectCombinationTest, TwoAndThreeEffectsFitInAnyOrder) {
+  SyntheticMotion motion = MotionFor("position-ripple");
+  motion.temperature_start = 20.0;
+  motion.temperature_end = 60.0;
+  const double noise = 0.02;
+  for (const auto& [effects, reversed] :
+       {std::pair<std::string, std::string>{"quadratic-viscous,stribeck-exponent",
+                                            "stribeck-exponent,quadratic-viscous"},
+        {"position-ripple,quadratic-viscous,temperature",
+         "temperature,position-ripple,quadratic-viscous"}}) {
+    SCOPED_TRACE(effects);
+    const Measurements data = GenerateMeasurements(Truth(effects, motion), motion, noise, 9);
+    const Fit fit = Identify("separable", data, effects, SmallBudget());
+    const Fit other = Identify("separable", data, reversed, SmallBudget());
+    EXPECT_NEAR(fit.rms / noise, 1.0, 0.10);
+    ASSERT_EQ(fit.layout.Names(), other.layout.Names());
+    for (std::size_t i = 0; i < fit.params.size(); ++i) {
+      EXPECT_NEAR(fit.params[i], other.params[i], 1e-9 * (1.0 + std::abs(fit.params[i])))
+          << fit.layout[i].name;
+    }
+  }
+}
+
+// An effect whose true size is zero fits to about zero (inside its 95 % interval) and
+// does not make the fit worse: the base model is the effect model at zero coefficients,
+// so the exact solver's optimum with the effect is at most the base optimum.
+TEST(EffectCombinationTest, AnEffectOfZeroSizeFitsToZero) {
+  for (const std::string effect : {"quadratic-viscous", "position-ripple", "load-dependent"}) {
+    SCOPED_TRACE(effect);
+    const SyntheticMotion motion = MotionFor(effect);
+    const Measurements data = GenerateMeasurements(Truth(effect, motion, 0.0), motion, 0.02, 3);
+    const Fit base = Identify("separable", data, "", SmallBudget());
+    const Fit with = Identify("separable", data, effect, SmallBudget());
+    EXPECT_LE(with.cost, base.cost * (1.0 + 1e-9));
+    ASSERT_TRUE(with.uncertainty.has_value());
+    for (int i = StribeckParameters::kSize; i < with.layout.size(); ++i) {
+      if (with.layout[i].name == "ripple_period") continue;  // any period fits a zero ripple
+      const ParameterUncertainty& u = with.uncertainty->parameters[i];
+      EXPECT_LE(u.lower, 0.0) << with.layout[i].name;
+      EXPECT_GE(u.upper, 0.0) << with.layout[i].name;
+    }
+  }
+}
+
+// A temperature coefficient on data at one temperature is flagged, with the reason in
+// words, never reported as known.
+TEST(EffectCombinationTest, ACoefficientTheDataCannotDetermineIsFlagged) {
+  SyntheticMotion motion = MotionFor("temperature");
+  motion.temperature_start = motion.temperature_end = 30.0;
+  motion.columns = {"temperature"};
+  const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, 0.02, 4);
+  const Fit fit = Identify("separable", data, "temperature", SmallBudget());
+  ASSERT_TRUE(fit.uncertainty.has_value());
+  for (const char* name : {"kc_temp", "kv_temp"}) {
+    const ParameterUncertainty& u = fit.uncertainty->parameters[fit.layout.IndexOf(name)];
+    EXPECT_FALSE(u.well_identified) << name;
+    EXPECT_NE(u.reason.find("temperature"), std::string::npos) << name << ": " << u.reason;
+  }
+  // The base parameters stay determined.
+  EXPECT_TRUE(fit.uncertainty->parameters[StribeckParameters::kFcPos].well_identified);
+}
+
+// WithDefaultEffects keeps the base parameters, places every value by name in the
+// canonical order, and sizes the effect by its documented rule.
+TEST(SyntheticEffectsTest, DefaultSizesFollowTheDocumentedRules) {
+  SyntheticMotion motion;
+  motion.speeds = {-2.0, -0.5, 0.5, 2.0};
+  motion.loads = {0.0, 4.0};
+  const ParameterizedModel base = PaperTable2Model();
+  const ParameterizedModel truth =
+      WithDefaultEffects(base, ParseEffectList("load-dependent,quadratic-viscous"), motion);
+  EXPECT_EQ(truth.model.EffectNames(),
+            (std::vector<std::string>{"load-dependent", "quadratic-viscous"}));
+  for (int i = 0; i < StribeckParameters::kSize; ++i) EXPECT_EQ(truth.params[i], base.params[i]);
+  const auto value = [&](const char* name) {
+    return truth.params[truth.model.Layout(DataScale{}).IndexOf(name)];
+  };
+  const double* x = base.params.data();
+  EXPECT_NEAR(value("kc_load"), 0.3 * 0.5 * (x[0] + x[4]) / 4.0, 1e-15);
+  EXPECT_NEAR(value("ks_load"), 0.3 * 0.5 * (x[1] + x[5]) / 4.0, 1e-15);
+  EXPECT_NEAR(value("cq_pos"), 0.1 * (x[0] + x[3] * 2.0) / 4.0, 1e-15);
+  EXPECT_NEAR(value("cq_neg"), 0.1 * (x[4] + x[7] * 2.0) / 4.0, 1e-15);
+  EXPECT_THROW(WithDefaultEffects(truth, ParseEffectList("quadratic-viscous"), motion),
+               std::invalid_argument);
+}
+
+TEST(SyntheticEffectsTest, HiddenEffectValuesReplaceTheDefaults) {
+  const HiddenEffect ripple = ParseHiddenEffect("position-ripple:harmonics=3,ripple_a3=0.2");
+  EXPECT_EQ(ripple.effect.harmonics, 3);
+  ASSERT_EQ(ripple.values.size(), 1u);
+  SyntheticMotion motion;
+  motion.speeds = {-1.0, 1.0};
+  motion.samples_per_speed = 100;
+  const ParameterizedModel truth = WithHiddenEffects(PaperTable2Model(), {ripple}, motion);
+  EXPECT_EQ(truth.params[truth.model.Layout(DataScale{}).IndexOf("ripple_a3")], 0.2);
+  // A parameter of another harmonic count, an unknown key, a bad number: each named.
+  for (const char* bad : {"position-ripple:ripple_a3=0.2", "quadratic-viscous:cq=1",
+                          "quadratic-viscous:cq_pos=x", "inertia:inertia=1,inertia=2"}) {
+    try {
+      ParseHiddenEffect(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find(bad), std::string::npos) << error.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace frictune
