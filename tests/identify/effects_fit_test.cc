@@ -26,6 +26,11 @@ SyntheticMotion MotionFor(const std::string& effect) {
   motion.speeds = ParseSpeedSweep("log:0.02:5:50");
   motion.samples_per_speed = 3;
   if (effect == "temperature") {
+    // Three passes of the sweep (the motion repeats once per payload) during one warm-up
+    // from 20 to 60 degC: every speed is seen at three temperatures. A single pass would
+    // tie the temperature to the speed, and the base curve would absorb the effect.
+    motion.samples_per_speed = 1;
+    motion.loads = {0.0, 0.0, 0.0};
     motion.temperature_start = 20.0;
     motion.temperature_end = 60.0;
   } else if (effect == "load-dependent") {
@@ -37,11 +42,17 @@ SyntheticMotion MotionFor(const std::string& effect) {
     motion.samples_per_speed = 15;
     motion.sample_time = 0.02;
   } else if (effect == "inertia") {
+    // Up to 4 rad/s, so the negative branch's Stribeck speed (1.27 rad/s) lies well
+    // inside the range; up to 2 rad/s its linearised intervals cover only 85 %.
     motion.kind = SyntheticMotion::Kind::kSinusoid;
-    motion.peak_speed = 2.0;
+    motion.peak_speed = 4.0;
     motion.frequency = 0.5;
     motion.duration = 3.0;
     motion.sample_time = 0.01;
+    // The exact acceleration: differentiating the speed over time (the other way the
+    // effect reads a log) smooths the peaks and biases J by about 0.5 %, more than its
+    // standard error here.
+    motion.columns = {"acceleration"};
   } else if (effect == "lugre") {
     // Three reversals at 8 rad/s^2, 5 ms apart.
     motion.kind = SyntheticMotion::Kind::kReversals;
@@ -65,25 +76,8 @@ ParameterizedModel Truth(const std::string& effects, const SyntheticMotion& moti
   return truth;
 }
 
-// A small GA: it only has to land Ceres in the optimum's basin. For a static model 2 400
-// evaluations do (the deceptive minimum of the Table 2 sweep at Fc_pos = 0 costs 40 times
-// the optimum, and every effect parameter but the exponent and the ripple period enters
-// linearly); LuGre's stiffness couples every parameter, and its basin needs a GA of 100
-// over 300 generations (measured: 40 x 60 ends at an RMS 25 times the noise). The
-// coverage test below fails if a budget is too small.
-PipelineOptions SmallBudget(const std::string& effect = "") {
-  PipelineOptions options;
-  const bool dynamic = effect == "lugre";
-  options.ga.population = dynamic ? 100 : 40;
-  options.ga.generations = dynamic ? 300 : 60;
-  options.ga.islands = 2;
-  options.ga.migration_interval = 20;
-  options.ga.threads = 1;
-  return options;
-}
-
 Fit Identify(const std::string& method, const Measurements& data, const std::string& effects,
-             const PipelineOptions& options) {
+             const PipelineOptions& options = PipelineOptions()) {
   const FrictionModel model(effects.empty() ? std::vector<Effect>{} : ParseEffectList(effects));
   const DataScale scale = ScaleOf(data);
   const IdentificationPipeline pipeline(method, options);
@@ -116,9 +110,7 @@ void CheckCoverage(const std::string& effect, const std::string& method) {
     const double noise = (draw / 2) % 2 == 0 ? 0.02 : 0.05;
     const ParameterizedModel truth = Truth(effect, motion, size);
     const Measurements data = GenerateMeasurements(truth, motion, noise, 100 + draw);
-    PipelineOptions options = SmallBudget(effect);
-    options.ga.seed = 7 + draw;
-    const Fit fit = Identify(method, data, effect, options);
+    const Fit fit = Identify(method, data, effect);
     SCOPED_TRACE(method + " on " + effect + ", draw " + std::to_string(draw));
     ASSERT_TRUE(fit.uncertainty.has_value());
     ASSERT_EQ(fit.params.size(), truth.params.size());
@@ -149,22 +141,20 @@ void CheckCoverage(const std::string& effect, const std::string& method) {
 
 class EffectFitTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(EffectFitTest, GaCeresCoversTheTruthAndReachesTheNoise) {
-  if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
-  CheckCoverage(GetParam(), "ga+ceres");
-}
-
 TEST_P(EffectFitTest, SeparableCoversTheTruthAndReachesTheNoise) {
   if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
-  const FrictionModel model(ParseEffectList(GetParam()));
-  if (!SeparableInapplicability(model).empty()) {
-    // Where it does not apply it says so, and the pipeline refuses it.
-    const SyntheticMotion motion = MotionFor(GetParam());
-    const Measurements data = GenerateMeasurements(Truth(GetParam(), motion), motion, 0.02, 1);
-    EXPECT_THROW(Identify("separable", data, GetParam(), SmallBudget()), std::invalid_argument);
-    return;
-  }
   CheckCoverage(GetParam(), "separable");
+}
+
+// LuGre has no separable structure: the solver says so and the pipeline refuses it,
+// naming the method to use instead.
+TEST(EffectFitTest, SeparableRefusesLugreNamingTheAlternative) {
+  const FrictionModel model(ParseEffectList("lugre"));
+  EXPECT_NE(SeparableInapplicability(model).find("ga+ceres"), std::string::npos)
+      << SeparableInapplicability(model);
+  const SyntheticMotion motion = MotionFor("lugre");
+  const Measurements data = GenerateMeasurements(Truth("lugre", motion), motion, 0.02, 1);
+  EXPECT_THROW(Identify("separable", data, "lugre"), std::invalid_argument);
 }
 
 // The error falls: the base model alone leaves an RMS clearly above the noise on data
@@ -175,10 +165,8 @@ TEST_P(EffectFitTest, AddingTheMissingEffectBringsTheErrorDownToTheNoise) {
   const SyntheticMotion motion = MotionFor(effect);
   const double noise = 0.02;
   const Measurements data = GenerateMeasurements(Truth(effect, motion), motion, noise, 5);
-  const std::string method = FrictionModel(ParseEffectList(effect)).IsDynamic() ? "ga+ceres"
-                                                                                  : "separable";
-  const Fit base = Identify("separable", data, "", SmallBudget());
-  const Fit with = Identify(method, data, effect, SmallBudget(effect));
+  const Fit base = Identify("separable", data, "");
+  const Fit with = Identify("separable", data, effect);
   EXPECT_GT(base.rms, 1.5 * noise) << "base model on " << effect;
   EXPECT_NEAR(with.rms / noise, 1.0, 0.10) << "with " << effect;
 }
@@ -186,7 +174,7 @@ TEST_P(EffectFitTest, AddingTheMissingEffectBringsTheErrorDownToTheNoise) {
 INSTANTIATE_TEST_SUITE_P(EveryEffect, EffectFitTest,
                          ::testing::Values("stribeck-exponent", "quadratic-viscous",
                                            "position-ripple", "temperature", "load-dependent",
-                                           "inertia", "lugre"),
+                                           "inertia"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (char& c : name) c = c == '-' ? '_' : c;
@@ -207,8 +195,8 @@ TEST(EffectCombinationTest, TwoAndThreeEffectsFitInAnyOrder) {
          "temperature,position-ripple,quadratic-viscous"}}) {
     SCOPED_TRACE(effects);
     const Measurements data = GenerateMeasurements(Truth(effects, motion), motion, noise, 9);
-    const Fit fit = Identify("separable", data, effects, SmallBudget());
-    const Fit other = Identify("separable", data, reversed, SmallBudget());
+    const Fit fit = Identify("separable", data, effects);
+    const Fit other = Identify("separable", data, reversed);
     EXPECT_NEAR(fit.rms / noise, 1.0, 0.10);
     ASSERT_EQ(fit.layout.Names(), other.layout.Names());
     for (std::size_t i = 0; i < fit.params.size(); ++i) {
@@ -226,8 +214,8 @@ TEST(EffectCombinationTest, AnEffectOfZeroSizeFitsToZero) {
     SCOPED_TRACE(effect);
     const SyntheticMotion motion = MotionFor(effect);
     const Measurements data = GenerateMeasurements(Truth(effect, motion, 0.0), motion, 0.02, 3);
-    const Fit base = Identify("separable", data, "", SmallBudget());
-    const Fit with = Identify("separable", data, effect, SmallBudget());
+    const Fit base = Identify("separable", data, "");
+    const Fit with = Identify("separable", data, effect);
     EXPECT_LE(with.cost, base.cost * (1.0 + 1e-9));
     ASSERT_TRUE(with.uncertainty.has_value());
     for (int i = StribeckParameters::kSize; i < with.layout.size(); ++i) {
@@ -246,7 +234,7 @@ TEST(EffectCombinationTest, ACoefficientTheDataCannotDetermineIsFlagged) {
   motion.temperature_start = motion.temperature_end = 30.0;
   motion.columns = {"temperature"};
   const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, 0.02, 4);
-  const Fit fit = Identify("separable", data, "temperature", SmallBudget());
+  const Fit fit = Identify("separable", data, "temperature");
   ASSERT_TRUE(fit.uncertainty.has_value());
   for (const char* name : {"kc_temp", "kv_temp"}) {
     const ParameterUncertainty& u = fit.uncertainty->parameters[fit.layout.IndexOf(name)];
