@@ -66,16 +66,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/frictuneConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/frictuneConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/frictuneConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frictune)
-
-# Temporary: the effect tests as their own executable while the old tests are ported.
-option(FRICTUNE_EFFECTS_TESTS "Build the effect tests alone" OFF)
-if(FRICTUNE_EFFECTS_TESTS)
-  find_package(GTest REQUIRED)
-  add_executable(effects_tests tests/friction/friction_model_test.cc
-    tests/identify/effects_fit_test.cc tests/apps/generate_effects_cli_test.cc)
-  target_link_libraries(effects_tests PRIVATE frictune::frictune GTest::gtest GTest::gtest_main)
-  target_include_directories(effects_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(effects_tests PRIVATE
-    FRICTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FRICTUNE_CLI="$<TARGET_FILE:frictune_cli>")
-  add_dependencies(effects_tests frictune_cli)
-endif()

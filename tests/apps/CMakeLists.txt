@@ -1,1 +1,2 @@
-target_sources(frictune_tests PRIVATE cli_test.cc simulate_cli_test.cc)
+target_sources(frictune_tests PRIVATE cli_test.cc simulate_cli_test.cc
+                                      generate_effects_cli_test.cc)

@@ -156,6 +156,24 @@ TEST(GenerateEffectsCli, AddingAnEffectWhoseColumnIsAbsentExitsOne) {
   EXPECT_NE(run.output.find("'position'"), std::string::npos) << run.output;
 }
 
+// Data at one temperature cannot determine the temperature coefficients: identify warns,
+// and the table flags them in words.
+TEST(GenerateEffectsCli, IdentifyWarnsAndFlagsWhatOneTemperatureCannotDetermine) {
+  const std::string csv = TempPath("one_temperature.csv");
+  ASSERT_EQ(Frictune("generate --samples-per-speed 3 --columns temperature --noise 0.02 -o " + csv)
+                .exit_code,
+            0);
+  const CommandResult run = Frictune("identify " + csv + " --add temperature --method separable");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: " + csv + ": the data hold one temperature"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("poorly identified: kv_temp: the data hold a single temperature"),
+            std::string::npos)
+      << run.output;
+  std::filesystem::remove(csv);
+}
+
 // identify --json, then generate --params and simulate --friction read the same model and
 // parameters back.
 TEST(GenerateEffectsCli, FitFileRoundTripsThroughGenerateAndSimulate) {

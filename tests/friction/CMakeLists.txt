@@ -1,1 +1,1 @@
-target_sources(frictune_tests PRIVATE stribeck_test.cc)
+target_sources(frictune_tests PRIVATE stribeck_test.cc friction_model_test.cc)

@@ -98,7 +98,8 @@ Fit Identify(const std::string& method, const Measurements& data, const std::str
 // a parameter without a standard error (on a bound, rank deficient) counts as a miss.
 // RMS: within 10 % of the noise on average over the draws (the mean of ten has a standard
 // deviation near 1.5 %), and within 20 % in each draw (five standard deviations).
-void CheckCoverage(const std::string& effect, const std::string& method) {
+void CheckCoverage(const std::string& effect, const std::string& method,
+                   const PipelineOptions& options = PipelineOptions()) {
   const SyntheticMotion motion = MotionFor(effect);
   constexpr int kDraws = 10;
   int pairs = 0, covered = 0;
@@ -110,7 +111,9 @@ void CheckCoverage(const std::string& effect, const std::string& method) {
     const double noise = (draw / 2) % 2 == 0 ? 0.02 : 0.05;
     const ParameterizedModel truth = Truth(effect, motion, size);
     const Measurements data = GenerateMeasurements(truth, motion, noise, 100 + draw);
-    const Fit fit = Identify(method, data, effect);
+    PipelineOptions seeded = options;
+    seeded.ga.seed = 7 + draw;
+    const Fit fit = Identify(method, data, effect, seeded);
     SCOPED_TRACE(method + " on " + effect + ", draw " + std::to_string(draw));
     ASSERT_TRUE(fit.uncertainty.has_value());
     ASSERT_EQ(fit.params.size(), truth.params.size());
@@ -144,6 +147,23 @@ class EffectFitTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(EffectFitTest, SeparableCoversTheTruthAndReachesTheNoise) {
   if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
   CheckCoverage(GetParam(), "separable");
+}
+
+// LuGre by ga+ceres, the method its lack of separable structure leaves. LuGre's stiffness
+// couples every parameter, and the GA must find the basin before Ceres refines it. Measured
+// on these draws: a GA of 100 over 300 generations left 4 of 10 draws in a local minimum
+// (RMS 1.4 to 7 times the noise), 300 over 300 left one in the Table 2 sweep's deceptive
+// minimum of the positive branch (Fc_pos = 0, vs_pos near 2; RMS 2.5 times the noise);
+// 300 over 500 generations (150 000 evaluations, a twentieth of the paper's budget)
+// reaches the optimum in all ten, and is what this test spends.
+TEST(EffectFitTest, GaCeresCoversTheLugreTruthAndReachesTheNoise) {
+  if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
+  PipelineOptions options;
+  options.ga.population = 300;
+  options.ga.generations = 500;
+  options.ga.migration_interval = 50;
+  options.ga.threads = 1;
+  CheckCoverage("lugre", "ga+ceres", options);
 }
 
 // LuGre has no separable structure: the solver says so and the pipeline refuses it,
