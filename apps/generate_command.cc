@@ -179,7 +179,8 @@ int RunGenerate(GenerateOptions options) {
                                   {"sample_time", motion.sample_time},
                                   {"start_position", motion.start_position},
                                   {"temperature", {motion.temperature_start, motion.temperature_end}},
-                                  {"loads", motion.loads}};
+                                  {"loads", motion.loads},
+                                  {"repeats", motion.repeats}};
     if (motion.speeds.empty()) {
       motion_json["duration"] = motion.duration;
       motion_json["peak_speed"] = motion.peak_speed;
@@ -225,7 +226,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       "  frictune generate --effect lugre --motion reversals --duration 4 --peak-speed 0.5 \\\n"
       "      --noise 0.01 -o reversals.csv\n"
       "  frictune generate --effect temperature:kv_temp=-0.02 --temperature 20:60 \\\n"
-      "      --samples-per-speed 20 -o warm-up.csv");
+      "      --repeats 3 -o warm-up.csv");
   auto* params = command->add_option(
       "--params", options->params_path,
       "Model and parameters: identify JSON (its 'model' and 'params') or an object of\n"
@@ -302,6 +303,13 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->add_option("--loads", options->loads,
                    "m1,m2,...: payloads [kg]; the motion is repeated once per payload")
       ->check(Checked("LIST", [](const std::string& text) { ParseLoads(text); }))
+      ->group(motion);
+  command
+      ->add_option("--repeats", options->settings.repeats,
+                   "Passes of the motion at each payload; with --temperature, every speed\n"
+                   "is then seen at several temperatures")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
       ->group(motion);
   command
       ->add_option("--columns", options->columns,

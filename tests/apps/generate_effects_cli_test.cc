@@ -138,6 +138,7 @@ TEST(GenerateEffectsCli, BadValuesExitTwoNamingTheOptionAndValue) {
            {"--columns time,colour", "colour"},
            {"--sample-time 0", "--sample-time"},
            {"--samples-per-speed 0", "--samples-per-speed"},
+           {"--repeats 0", "--repeats"},
            {"--duration 3", "--duration"},
            {"--motion sinusoid --speeds log:1:2:3", "--speeds"},
        }) {

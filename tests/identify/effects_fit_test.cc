@@ -26,11 +26,11 @@ SyntheticMotion MotionFor(const std::string& effect) {
   motion.speeds = ParseSpeedSweep("log:0.02:5:50");
   motion.samples_per_speed = 3;
   if (effect == "temperature") {
-    // Three passes of the sweep (the motion repeats once per payload) during one warm-up
-    // from 20 to 60 degC: every speed is seen at three temperatures. A single pass would
-    // tie the temperature to the speed, and the base curve would absorb the effect.
+    // Three passes of the sweep during one warm-up from 20 to 60 degC: every speed is
+    // seen at three temperatures. A single pass would tie the temperature to the speed,
+    // and the base curve would absorb the effect (measured: base RMS 1.09 times the noise).
     motion.samples_per_speed = 1;
-    motion.loads = {0.0, 0.0, 0.0};
+    motion.repeats = 3;
     motion.temperature_start = 20.0;
     motion.temperature_end = 60.0;
   } else if (effect == "load-dependent") {
@@ -287,6 +287,28 @@ TEST(SyntheticEffectsTest, DefaultSizesFollowTheDocumentedRules) {
   EXPECT_NEAR(value("cq_neg"), 0.1 * (x[4] + x[7] * 2.0) / 4.0, 1e-15);
   EXPECT_THROW(WithDefaultEffects(truth, ParseEffectList("quadratic-viscous"), motion),
                std::invalid_argument);
+}
+
+// Repeated passes during a warm-up show each speed at as many temperatures, in order.
+TEST(SyntheticEffectsTest, RepeatedPassesSeeEachSpeedAtSeveralTemperatures) {
+  SyntheticMotion motion;
+  motion.speeds = {-1.0, 0.5, 2.0};
+  motion.repeats = 3;
+  motion.loads = {0.0, 4.0};
+  motion.temperature_start = 20.0;
+  motion.temperature_end = 42.0;
+  motion.columns = {"temperature", "load"};
+  const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, 0.0, 1);
+  ASSERT_EQ(data.size(), 18u);  // 3 speeds x 3 passes x 2 payloads
+  const std::vector<double>& t = data.signals.at("temperature");
+  const std::vector<double>& m = data.signals.at("load");
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    EXPECT_EQ(data.speed[i], motion.speeds[i % 3]);
+    EXPECT_NEAR(t[i], 20.0 + 22.0 * i / 17.0, 1e-12);
+    EXPECT_EQ(m[i], i < 9 ? 0.0 : 4.0);
+  }
+  motion.repeats = 0;
+  EXPECT_THROW(GenerateMeasurements(PaperTable2Model(), motion, 0.0, 1), std::invalid_argument);
 }
 
 TEST(SyntheticEffectsTest, HiddenEffectValuesReplaceTheDefaults) {

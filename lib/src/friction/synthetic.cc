@@ -87,6 +87,10 @@ void Validate(const SyntheticMotion& m) {
   RequireFinite("temperature_start", m.temperature_start);
   RequireFinite("temperature_end", m.temperature_end);
   if (m.loads.empty()) throw std::invalid_argument("the motion has no payloads");
+  if (m.repeats < 1) {
+    throw std::invalid_argument("repeats must be >= 1, while " + std::to_string(m.repeats) +
+                                " was given");
+  }
   for (double load : m.loads) RequireAtLeast("load", load, 0.0);
   CheckSyntheticColumns(m.columns);
 }
@@ -101,7 +105,7 @@ MotionSizes SizesOf(const SyntheticMotion& motion) {
   const Motion pass = Trace(motion);
   MotionSizes sizes;
   double position = motion.start_position, low = position, high = position;
-  for (std::size_t repeat = 0; repeat < motion.loads.size(); ++repeat) {
+  for (std::size_t repeat = 0; repeat < motion.loads.size() * motion.repeats; ++repeat) {
     for (std::size_t k = 0; k < pass.speed.size(); ++k) {
       sizes.max_speed = std::max(sizes.max_speed, std::abs(pass.speed[k]));
       sizes.max_acceleration = std::max(sizes.max_acceleration, std::abs(pass.acceleration[k]));
@@ -298,7 +302,8 @@ Measurements GenerateMeasurements(const ParameterizedModel& truth, const Synthet
   };
 
   const Motion pass = Trace(motion);
-  const std::size_t total = pass.speed.size() * motion.loads.size();
+  const std::size_t passes = motion.loads.size() * static_cast<std::size_t>(motion.repeats);
+  const std::size_t total = pass.speed.size() * passes;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   Measurements data;
@@ -306,7 +311,8 @@ Measurements GenerateMeasurements(const ParameterizedModel& truth, const Synthet
   FrictionState<double> state;
   double position = motion.start_position;
   std::size_t index = 0;
-  for (double load : motion.loads) {
+  for (std::size_t run = 0; run < passes; ++run) {
+    const double load = motion.loads[run / motion.repeats];
     for (std::size_t k = 0; k < pass.speed.size(); ++k, ++index) {
       FrictionSample sample;
       sample.speed = pass.speed[k];

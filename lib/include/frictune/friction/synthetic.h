@@ -30,6 +30,9 @@ struct SyntheticMotion {
   double temperature_start = 25.0, temperature_end = 25.0;
   // Payloads [kg]: the whole motion is repeated once per payload, in order.
   std::vector<double> loads = {0.0};
+  // Passes of the motion at each payload, >= 1: with a temperature ramp, several passes
+  // show every speed at several temperatures, so temperature is not tied to speed.
+  int repeats = 1;
   // Columns written beside speed and torque: any of time, position, temperature, load,
   // acceleration. The columns the model's effects need are always written.
   std::vector<std::string> columns;
