@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   frictune::cli::AddCompareCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
   frictune::cli::AddSimulateCommand(app, &runner);
+  frictune::cli::AddEffectsCommand(app, &runner);
   frictune::cli::AddTuneCommand(app, &runner);
   frictune::cli::AddReportCommand(app, &runner);
   frictune::cli::SetCommandLine(argc, argv);
