@@ -168,7 +168,8 @@ LoadedProblem LoadProblem(const IdentifierSettings& settings) {
   PrepareModelData(problem.data, problem.model);  // a missing column is an error here
   problem.scale = ScaleOf(problem.data);
   problem.model.AdaptTo(problem.scale);
-  for (const ParameterSpec& spec : problem.model.Layout(problem.scale).specs()) {
+  const ParameterLayout layout = problem.model.Layout(problem.scale);
+  for (const ParameterSpec& spec : layout.specs()) {
     const std::string& signal = spec.needs_variation_of;
     const auto found = problem.data.signals.find(signal);
     if (signal.empty() || found == problem.data.signals.end()) continue;

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   frictune::cli::AddCompareCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
   frictune::cli::AddSimulateCommand(app, &runner);
+  frictune::cli::AddDiagnoseCommand(app, &runner);
 
   try {
     app.parse(argc, argv);

@@ -53,7 +53,9 @@ struct Projection {
         point[linear[j]] = 0.0;
       }
     }
-    const Eigen::MatrixXd G = A.transpose() * A;
+    // A coefficient-wise product: Eigen's GEMM would fork OpenMP threads for these few
+    // columns on every profile evaluation, which costs far more than the product itself.
+    const Eigen::MatrixXd G = A.transpose().lazyProduct(A);
     const Eigen::VectorXd g = A.transpose() * b;
     const Eigen::VectorXd theta = BoundedLeastSquares(G, g, lower, upper);
     for (int j = 0; j < m; ++j) point[linear[j]] = theta[j];

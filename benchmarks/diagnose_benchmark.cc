@@ -1,0 +1,68 @@
+// Wall time of a whole diagnosis (docs/PERFORMANCE.md, "Diagnosis"): the base fit, every
+// residual test, and every applicable effect fitted and cross-validated.
+//   - a 120-row constant-speed sweep (speed and torque only), target < 1 s;
+//   - a 30,000-row time-ordered log with position, temperature and load columns (every
+//     effect applicable, LuGre included), target < 10 s.
+// Both hide a position-independent effect (quadratic drag) so that the named effect's
+// residual tests run as well.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "frictune/diagnose/diagnosis.h"
+#include "frictune/friction/synthetic.h"
+
+namespace frictune {
+namespace {
+
+ParameterizedModel HiddenDrag() {
+  ParameterizedModel truth = PaperTable2Model();
+  truth.model = FrictionModel({ParseEffect("quadratic-viscous")});
+  truth.params.push_back(0.02);
+  truth.params.push_back(0.02);
+  return truth;
+}
+
+void Run(benchmark::State& state, const Measurements& data) {
+  for (auto _ : state) {
+    const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+    benchmark::DoNotOptimize(d.rms_after);
+    state.counters["candidates"] = static_cast<double>(d.candidates.size());
+  }
+  state.counters["rows"] = static_cast<double>(data.size());
+}
+
+void BM_DiagnoseSweep120(benchmark::State& state) {
+  SyntheticMotion motion;
+  for (int k = 0; k < 30; ++k) {
+    const double v = 0.02 * std::pow(250.0, k / 29.0);
+    motion.speeds.push_back(v);
+    motion.speeds.push_back(-v);
+  }
+  motion.samples_per_speed = 2;
+  const Measurements data = GenerateMeasurements(HiddenDrag(), motion, 0.02, 1);
+  Run(state, data);
+}
+BENCHMARK(BM_DiagnoseSweep120)->Unit(benchmark::kMillisecond);
+
+void BM_DiagnoseLog30000(benchmark::State& state) {
+  SyntheticMotion motion;
+  motion.kind = SyntheticMotion::Kind::kSinusoid;
+  motion.peak_speed = 2.0;
+  motion.frequency = 0.2;
+  motion.sample_time = 0.01;
+  motion.duration = 150.0;
+  motion.loads = {0.0, 1.5};
+  motion.temperature_start = 25.0;
+  motion.temperature_end = 40.0;
+  motion.columns = {"time", "position", "temperature", "load"};
+  const Measurements data = GenerateMeasurements(HiddenDrag(), motion, 0.02, 1);
+  Run(state, data);
+}
+BENCHMARK(BM_DiagnoseLog30000)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace frictune
+
+BENCHMARK_MAIN();

@@ -1,0 +1,317 @@
+#include "frictune/diagnose/diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "frictune/data/csv_reader.h"
+#include "frictune/data/differentiate.h"
+#include "frictune/identify/bounds.h"
+#include "frictune/identify/identifier.h"
+#include "frictune/identify/separable_identifier.h"
+
+namespace frictune {
+namespace {
+
+// The residual structure each effect is meant to remove (ResidualStructure keys).
+std::vector<std::string> TargetsOf(EffectKind kind) {
+  switch (kind) {
+    case EffectKind::kStribeckExponent:
+    case EffectKind::kQuadraticViscous:
+      return {"speed_pos", "speed_neg"};
+    case EffectKind::kPositionRipple:
+      return {"position", "position_period"};
+    case EffectKind::kTemperature:
+      return {"temperature"};
+    case EffectKind::kLoadDependent:
+      return {"load"};
+    case EffectKind::kInertia:
+      return {"acceleration"};
+    case EffectKind::kLugre:
+      return {"time_order"};
+  }
+  return {};
+}
+
+// The signal whose drift an effect follows, when it could be confused with a drift in time.
+std::string DriftSignalOf(EffectKind kind) {
+  if (kind == EffectKind::kTemperature) return "temperature";
+  if (kind == EffectKind::kLoadDependent) return "load";
+  return "";
+}
+
+std::vector<double> Ranks(const std::vector<double>& values) {
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  std::vector<double> ranks(values.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j < order.size() && values[order[j]] == values[order[i]]) ++j;
+    for (std::size_t k = i; k < j; ++k) ranks[order[k]] = 0.5 * (i + j - 1);  // ties share a rank
+    i = j;
+  }
+  return ranks;
+}
+
+// Spearman's rank correlation: Pearson's of the ranks.
+double RankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::vector<double> ra = Ranks(a), rb = Ranks(b);
+  const double n = static_cast<double>(a.size());
+  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / n;
+  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / n;
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (ra[i] - ma) * (rb[i] - mb);
+    saa += (ra[i] - ma) * (ra[i] - ma);
+    sbb += (rb[i] - mb) * (rb[i] - mb);
+  }
+  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
+// Rule 3: the new effect's parameters are identified. Sets `why` when they are not.
+bool EffectIdentified(const ModelScore& score, const FrictionModel& current, std::string* why) {
+  const std::vector<std::string> old_names = current.ParameterNames();
+  const ParameterLayout& layout = score.fit.layout;
+  const FitUncertainty& u = *score.fit.uncertainty;
+  bool away_from_neutral = false, any_neutral = false;
+  for (int i = 0; i < layout.size(); ++i) {
+    if (std::find(old_names.begin(), old_names.end(), layout[i].name) != old_names.end()) continue;
+    const ParameterUncertainty& p = u.parameters[i];
+    if (!p.well_identified) {
+      if (!score.fit.identified[i]) continue;  // a branch without data
+      *why = layout[i].name + " is poorly identified: " + p.reason;
+      return false;
+    }
+    const double neutral = layout[i].initial;
+    if (!std::isfinite(neutral)) continue;
+    any_neutral = true;
+    if (neutral < p.lower || neutral > p.upper) away_from_neutral = true;
+  }
+  if (any_neutral && !away_from_neutral) {
+    *why = "every 95 % interval of its parameters holds the no-effect value";
+    return false;
+  }
+  return true;
+}
+
+// Fits the current model. Where the separable solver does not apply (LuGre) Ceres starts
+// from the exact fit of the model without it.
+ModelScore ScoreCurrent(const ModelData& data, const FrictionModel& model, const DataScale& scale,
+                        const CrossValidationFolds& folds) {
+  const ParameterBounds bounds = DefaultBounds(model, scale);
+  if (SeparableInapplicability(model).empty()) return ScoreModel(data, model, bounds, nullptr, folds);
+  std::vector<Effect> static_effects;
+  for (const Effect& e : model.effects()) {
+    if (e.kind != EffectKind::kLugre) static_effects.push_back(e);
+  }
+  FrictionModel base(static_effects);
+  base.AdaptTo(scale);
+  IdentifyProblem problem;
+  problem.data = &data;
+  problem.model = base;
+  problem.bounds = DefaultBounds(base, scale);
+  const Fit seed = SeparableIdentifier(SeparableIdentifier::Options{}).Identify(problem);
+  const std::vector<double> start = SeededStart(model, scale, bounds, seed);
+  return ScoreModel(data, model, bounds, &start, folds);
+}
+
+// The rows of a binned test's signal inside [low, high] (a branch's rows for speed).
+std::vector<std::size_t> RowsIn(const Measurements& data, const std::string& key, double low, double high) {
+  std::vector<std::size_t> rows;
+  const bool speed = key == "speed_pos" || key == "speed_neg";
+  const std::vector<double>* values = speed ? &data.speed : &data.signals.at(key);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    double v = (*values)[i];
+    if (speed) {
+      if ((v > 0.0) != (key == "speed_pos")) continue;
+      v = std::abs(v);
+    }
+    if (v >= low && v <= high) rows.push_back(i);
+  }
+  return rows;
+}
+
+double RmsOf(const std::vector<double>& residuals, const std::vector<std::size_t>& rows) {
+  double sum = 0.0;
+  for (std::size_t i : rows) sum += residuals[i] * residuals[i];
+  return rows.empty() ? 0.0 : std::sqrt(sum / rows.size());
+}
+
+std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
+
+}  // namespace
+
+void DiagnoseOptions::Validate() const {
+  if (folds < 2) throw std::invalid_argument("folds must be >= 2, while " + std::to_string(folds) + " was given");
+  if (!(bic_margin > 0.0)) {
+    throw std::invalid_argument("bic_margin must be > 0, while " + FormatNumber(bic_margin) + " was given");
+  }
+  if (!(held_out_margin >= 0.0 && held_out_margin < 1.0)) {
+    throw std::invalid_argument("held_out_margin must be in [0, 1), while " + FormatNumber(held_out_margin) +
+                                " was given");
+  }
+  if (!(time_confound > 0.0 && time_confound <= 1.0)) {
+    throw std::invalid_argument("time_confound must be in (0, 1], while " + FormatNumber(time_confound) +
+                                " was given");
+  }
+  structure.Validate();
+}
+
+Measurements WithAcceleration(const Measurements& data) {
+  Measurements result = data;
+  const auto time = data.signals.find("time");
+  if (time == data.signals.end() || data.signals.count("acceleration") || data.size() < 3) return result;
+  try {
+    result.signals["acceleration"] = SmoothDerivative(time->second, data.speed);
+  } catch (const std::invalid_argument&) {
+    // Time that does not increase: not a log to differentiate; inertia says so if asked.
+  }
+  return result;
+}
+
+Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const DiagnoseOptions& options) {
+  options.Validate();
+  const Measurements data = WithAcceleration(raw);
+  Diagnosis result;
+  result.source = data.source;
+  result.rows = data.size();
+  CheckIdentifiable(data, &result.notes);
+  const DataScale scale = ScaleOf(data);
+  FrictionModel current = model;
+  current.AdaptTo(scale);
+  const ModelData prepared = PrepareModelData(data, current);
+  const CrossValidationFolds folds = MakeFolds(prepared, options.folds);
+  result.folds_scheme = folds.scheme;
+  result.current = ScoreCurrent(prepared, current, scale, folds);
+  result.structure = AnalyseResiduals(data, result.current.residuals, options.structure);
+
+  const ApplicableEffects applicable = EffectsApplicableTo(data);
+  result.skipped = applicable.skipped;
+  for (const Effect& effect : applicable.effects) {
+    if (current.Has(effect.kind)) continue;
+    const std::string name = InfoOf(effect.kind).name;
+    FrictionModel candidate_model = current.With(effect);
+    candidate_model.AdaptTo(scale);
+    std::string constant;
+    const ParameterLayout layout = candidate_model.Layout(scale);
+    for (const ParameterSpec& spec : layout.specs()) {
+      const auto signal = data.signals.find(spec.needs_variation_of);
+      if (signal == data.signals.end() || signal->second.empty()) continue;
+      const auto [low, high] = std::minmax_element(signal->second.begin(), signal->second.end());
+      if (*low == *high) constant = spec.needs_variation_of;
+    }
+    if (!constant.empty()) {
+      result.skipped.push_back(name + ": the data hold a single " + constant);
+      continue;
+    }
+    CandidateResult c;
+    c.effect = effect;
+    c.name = EffectSpecification(effect);
+    c.targets = TargetsOf(effect.kind);
+    try {
+      const ModelData candidate_data = PrepareModelData(data, candidate_model);
+      const ParameterBounds bounds = DefaultBounds(candidate_model, scale);
+      const std::vector<double> start = SeededStart(candidate_model, scale, bounds, result.current.fit);
+      c.score = ScoreModel(candidate_data, candidate_model, bounds, &start, folds);
+    } catch (const std::invalid_argument& error) {
+      result.skipped.push_back(name + ": " + error.what());
+      continue;
+    }
+    c.delta_bic = result.current.bic - c.score.bic;
+    c.delta_aicc = result.current.aicc - c.score.aicc;
+    c.held_out_gain = 1.0 - c.score.held_out_rms / result.current.held_out_rms;
+    std::string why;
+    c.identified = EffectIdentified(c.score, current, &why);
+    if (c.delta_bic < options.bic_margin) {
+      c.verdict = "BIC falls by " + FormatNumber(c.delta_bic) + ", less than " + FormatNumber(options.bic_margin);
+    } else if (c.held_out_gain < options.held_out_margin) {
+      c.verdict = "held-out RMS falls by " + Percent(c.held_out_gain) + ", less than " +
+                  Percent(options.held_out_margin);
+    } else if (!c.identified) {
+      c.verdict = why;
+    } else {
+      c.structure = AnalyseResiduals(data, c.score.residuals, options.structure);
+      std::string remaining;
+      for (const std::string& key : c.targets) {
+        const SignalStructure* s = c.structure->Find(key);
+        if (s && s->significant) remaining = s->where;
+      }
+      c.targets_cleared = remaining.empty();
+      c.qualifies = remaining.empty();
+      c.verdict = c.qualifies ? "held-out RMS falls by " + Percent(c.held_out_gain) + " and BIC by " +
+                                    FormatNumber(c.delta_bic) + "; parameters identified; its structure is gone"
+                              : "the structure it targets remains: " + remaining;
+    }
+    result.candidates.push_back(std::move(c));
+  }
+  std::stable_sort(result.candidates.begin(), result.candidates.end(),
+                   [](const CandidateResult& a, const CandidateResult& b) {
+                     return a.score.held_out_rms < b.score.held_out_rms;
+                   });
+
+  const auto best = std::find_if(result.candidates.begin(), result.candidates.end(),
+                                 [](const CandidateResult& c) { return c.qualifies; });
+  result.model_after = current;
+  result.rms_after = result.current.rms;
+  result.held_out_rms_after = result.current.held_out_rms;
+  result.structure_after = result.structure;
+  if (best != result.candidates.end()) {
+    for (const CandidateResult& other : result.candidates) {
+      if (&other == &*best || other.delta_bic < options.bic_margin ||
+          other.held_out_gain < options.held_out_margin || !other.identified) {
+        continue;
+      }
+      if (std::abs(other.score.bic - best->score.bic) < options.bic_margin) {
+        if (result.indistinguishable.empty()) result.indistinguishable.push_back(best->name);
+        result.indistinguishable.push_back(other.name);
+      }
+    }
+    const std::string drift = DriftSignalOf(best->effect.kind);
+    const auto time = data.signals.find("time");
+    if (!drift.empty() && time != data.signals.end()) {
+      const double rho = RankCorrelation(data.signals.at(drift), time->second);
+      if (std::abs(rho) >= options.time_confound) {
+        if (result.indistinguishable.empty()) result.indistinguishable.push_back(best->name);
+        result.indistinguishable.push_back("a drift in time (not in the library)");
+        result.notes.push_back(drift + " moves monotonically with time (rank correlation " +
+                               FormatNumber(rho) + "): a drift in time would fit as well as " + best->name);
+      }
+    }
+    if (result.indistinguishable.empty()) {
+      result.missing_effect = best->name;
+      result.model_after = best->score.fit.model;
+      result.rms_after = best->score.rms;
+      result.held_out_rms_after = best->score.held_out_rms;
+      result.structure_after = *best->structure;
+    }
+  }
+  const std::vector<double>& after = result.missing_effect ? best->score.residuals : result.current.residuals;
+  for (const SignalStructure& s : result.structure.signals) {
+    if (!s.significant || s.binned.bins.empty()) continue;
+    const BiasRegion region = LargestBias(s.binned);
+    const std::vector<std::size_t> rows = RowsIn(data, s.key, region.low, region.high);
+    result.failing_regions.push_back({s.where, static_cast<int>(rows.size()),
+                                      RmsOf(result.current.residuals, rows), RmsOf(after, rows)});
+  }
+  result.remaining_structure = result.structure_after.Any();
+  if (best == result.candidates.end()) result.unexplained = result.structure.Where();
+  return result;
+}
+
+std::vector<Diagnosis> DiagnoseUntilComplete(const Measurements& data, const FrictionModel& model,
+                                             const DiagnoseOptions& options,
+                                             const std::function<void(const Diagnosis&)>& step) {
+  std::vector<Diagnosis> steps;
+  FrictionModel current = model;
+  while (true) {
+    steps.push_back(Diagnose(data, current, options));
+    if (step) step(steps.back());
+    if (!steps.back().missing_effect) break;
+    current = steps.back().model_after;
+  }
+  return steps;
+}
+
+}  // namespace frictune

@@ -1,0 +1,80 @@
+// End-to-end tests of `frictune diagnose`: exit codes, messages and the JSON contract.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/run_frictune.h"
+#include "test_support.h"
+
+namespace frictune {
+namespace {
+
+using testing::Frictune;
+
+std::string Folder() {
+  const auto folder = std::filesystem::temp_directory_path() / ("frictune_diagnose_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+TEST(DiagnoseCli, WritesTheContractKeysOnAMeasuredSweep) {
+  const std::string json_path = Folder() + "/drive1.json";
+  const auto run = Frictune("diagnose " + testing::SourcePath("data/measured/rvimlab_tro2021_drive1_steady_state.csv") +
+                            " --quiet --json " + json_path);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("Where it fails"), std::string::npos);
+  EXPECT_NE(run.output.find("Verdict:"), std::string::npos);
+  std::ifstream file(json_path);
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_TRUE(json["base"]["rms"].is_number());
+  ASSERT_TRUE(json["candidates"].is_array());
+  ASSERT_FALSE(json["candidates"].empty());
+  EXPECT_TRUE(json["candidates"][0]["effect"].is_string());
+  EXPECT_TRUE(json["candidates"][0]["rms"].is_number());
+  EXPECT_TRUE(json["missing_effect"].is_null() || json["missing_effect"].is_string());
+  EXPECT_TRUE(json["remaining_structure"].is_boolean());
+  std::filesystem::remove(json_path);
+}
+
+TEST(DiagnoseCli, BadDataNamesFileLineAndColumn) {
+  const std::string path = Folder() + "/bad.csv";
+  std::ofstream(path) << "speed,torque\n1,2\n2,abc\n";
+  const auto run = Frictune("diagnose " + path + " --quiet");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find(path + ":3:"), std::string::npos) << run.output;
+  std::filesystem::remove(path);
+}
+
+TEST(DiagnoseCli, TooLittleDataToCrossValidateSaysSo) {
+  const std::string path = Folder() + "/short.csv";
+  std::ofstream out(path);
+  out << "speed,torque\n";
+  for (int k = 1; k <= 6; ++k) out << 0.1 * k << "," << 1 + 0.1 * k << "\n" << -0.1 * k << "," << -1 - 0.1 * k << "\n";
+  out.close();
+  const auto run = Frictune("diagnose " + path + " --quiet");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("too little data to cross-validate"), std::string::npos) << run.output;
+  std::filesystem::remove(path);
+}
+
+TEST(DiagnoseCli, ABadModelIsAUsageError) {
+  const auto run = Frictune("diagnose " + testing::Table2SweepPath() + " --model +no-such-effect");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("no-such-effect"), std::string::npos) << run.output;
+}
+
+TEST(DiagnoseCli, AModelEffectWhoseColumnIsMissingIsBadData) {
+  const auto run = Frictune("diagnose " + testing::Table2SweepPath() + " --quiet --model +temperature");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("temperature"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace frictune

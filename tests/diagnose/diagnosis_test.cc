@@ -1,0 +1,153 @@
+#include "frictune/diagnose/diagnosis.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "frictune/diagnose/diagnosis_json.h"
+#include "hidden_effect_data.h"
+#include "test_support.h"
+
+namespace frictune {
+namespace {
+
+using testing::AddTorque;
+using testing::SinusoidLog;
+using testing::Sweep;
+using testing::Truth;
+
+// The log on which every effect but one could be tried: time, position, temperature and
+// load columns, a temperature rising 25 -> 40 degC and two payloads.
+SyntheticMotion FullLog() {
+  SyntheticMotion m = SinusoidLog(10.0);
+  m.columns = {"time", "position", "temperature", "load"};
+  m.temperature_start = 25.0;
+  m.temperature_end = 40.0;
+  m.loads = {0.0, 1.5};
+  return m;
+}
+
+class Statistical : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (testing::kSanitized) GTEST_SKIP() << "statistical test of many fits; the optimised build runs it";
+  }
+};
+
+int NamedInDraws(const SyntheticMotion& motion, int draws) {
+  int named = 0;
+  for (int d = 0; d < draws; ++d) {
+    const double noise = d % 2 ? 0.05 : 0.02;
+    const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, noise, 500 + d);
+    const Diagnosis diagnosis = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+    if (diagnosis.missing_effect) {
+      ++named;
+      std::printf("draw %d names %s\n", d, diagnosis.missing_effect->c_str());
+    }
+  }
+  return named;
+}
+
+TEST_F(Statistical, NothingHiddenInASweepNamesNothing) { EXPECT_LE(NamedInDraws(Sweep(), 40), 2); }
+
+TEST_F(Statistical, NothingHiddenInALogWithEveryColumnNamesNothing) {
+  EXPECT_LE(NamedInDraws(FullLog(), 40), 2);
+}
+
+TEST(Diagnose, TwoHiddenEffectsAreFoundOneAfterTheOther) {
+  const ParameterizedModel truth =
+      Truth({ParseEffect("quadratic-viscous"), ParseEffect("load-dependent")},
+            {{"cq_pos", 0.02}, {"cq_neg", 0.02}, {"kc_load", 0.2}, {"ks_load", 0.1}});
+  const Measurements data = GenerateMeasurements(truth, Sweep({0.0, 1.0, 2.0}), 0.02, 7);
+  const Diagnosis first = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+  ASSERT_TRUE(first.missing_effect);
+  EXPECT_TRUE(first.remaining_structure);
+  const std::string other = *first.missing_effect == "load-dependent" ? "quadratic-viscous" : "load-dependent";
+  ASSERT_TRUE(*first.missing_effect == "quadratic-viscous" || *first.missing_effect == "load-dependent")
+      << *first.missing_effect;
+  const Diagnosis second = Diagnose(data, first.model_after, DiagnoseOptions{});
+  ASSERT_TRUE(second.missing_effect);
+  EXPECT_EQ(*second.missing_effect, other);
+  EXPECT_NEAR(second.rms_after, 0.02, 0.003);
+  EXPECT_FALSE(second.remaining_structure);
+
+  const std::vector<Diagnosis> steps = DiagnoseUntilComplete(data, FrictionModel(), DiagnoseOptions{});
+  ASSERT_EQ(steps.size(), 3u);  // two found, then nothing missing
+  EXPECT_EQ(*steps[0].missing_effect, *first.missing_effect);
+  EXPECT_EQ(*steps[1].missing_effect, other);
+  EXPECT_FALSE(steps[2].missing_effect);
+  EXPECT_TRUE(steps[2].model_after.Has(EffectKind::kQuadraticViscous));
+  EXPECT_TRUE(steps[2].model_after.Has(EffectKind::kLoadDependent));
+}
+
+TEST(Diagnose, ADriftInTimeIsStructureNoEffectExplains) {
+  // 0.2 N*m of drift over 15 s (a warming joint without a temperature sensor), noise 0.02.
+  Measurements data = GenerateMeasurements(PaperTable2Model(), SinusoidLog(), 0.02, 3);
+  AddTorque(&data, [](const Measurements& m, std::size_t i) { return 0.2 * m.signals.at("time")[i] / 15.0; });
+  const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+  EXPECT_FALSE(d.missing_effect) << *d.missing_effect;
+  EXPECT_TRUE(d.remaining_structure);
+  ASSERT_FALSE(d.unexplained.empty());
+  const SignalStructure* time = d.structure.Find("time");
+  ASSERT_NE(time, nullptr);
+  EXPECT_TRUE(time->significant);
+}
+
+TEST(Diagnose, TemperatureRisingWithTimeIsIndistinguishableFromADrift) {
+  SyntheticMotion motion = SinusoidLog();
+  motion.columns = {"time", "position", "temperature"};
+  motion.temperature_start = 25.0;
+  motion.temperature_end = 45.0;
+  const ParameterizedModel truth = Truth({ParseEffect("temperature")}, {{"kc_temp", -0.02}, {"kv_temp", 0.0}});
+  const Measurements data = GenerateMeasurements(truth, motion, 0.02, 4);
+  const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+  EXPECT_FALSE(d.missing_effect);
+  ASSERT_GE(d.indistinguishable.size(), 2u);
+  EXPECT_EQ(d.indistinguishable.front(), "temperature");
+  EXPECT_NE(d.indistinguishable.back().find("drift in time"), std::string::npos);
+}
+
+TEST(Diagnose, ReportsWhereTheBaseModelFailsInWordsAndNumbers) {
+  const ParameterizedModel truth = Truth({ParseEffect("quadratic-viscous")}, {{"cq_pos", 0.03}, {"cq_neg", 0.03}});
+  const Measurements data = GenerateMeasurements(truth, Sweep(), 0.02, 1);
+  const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+  const SignalStructure* positive = d.structure.Find("speed_pos");
+  ASSERT_NE(positive, nullptr);
+  EXPECT_TRUE(positive->significant);
+  EXPECT_NE(positive->where.find("rad/s on the positive branch"), std::string::npos) << positive->where;
+  ASSERT_TRUE(d.missing_effect);
+  EXPECT_EQ(*d.missing_effect, "quadratic-viscous");
+  ASSERT_FALSE(d.failing_regions.empty());
+  for (const auto& r : d.failing_regions) EXPECT_LT(r.rms_after, r.rms_before) << r.where;
+  // Skipped effects say which column they lack.
+  bool lugre = false;
+  for (const std::string& s : d.skipped) lugre |= s.rfind("lugre: needs the 'time' column", 0) == 0;
+  EXPECT_TRUE(lugre);
+
+  const nlohmann::json json = DiagnosisToJson(d);
+  EXPECT_DOUBLE_EQ(json["base"]["rms"].get<double>(), d.current.rms);
+  EXPECT_EQ(json["missing_effect"], "quadratic-viscous");
+  ASSERT_EQ(json["candidates"].size(), d.candidates.size());
+  for (std::size_t i = 1; i < d.candidates.size(); ++i) {
+    EXPECT_LE(json["candidates"][i - 1]["held_out_rms"].get<double>(), json["candidates"][i]["held_out_rms"].get<double>());
+  }
+  EXPECT_EQ(json["candidates"][0]["effect"], "quadratic-viscous");
+  EXPECT_TRUE(json["candidates"][0].contains("rms"));
+  EXPECT_FALSE(json["remaining_structure"].get<bool>());
+  EXPECT_TRUE(json["structure"]["tests"][0].contains("bins"));
+}
+
+TEST(DiagnoseOptions, RejectBadSettings) {
+  DiagnoseOptions options;
+  options.folds = 1;
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
+  options = DiagnoseOptions{};
+  options.held_out_margin = 1.0;
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
+  options = DiagnoseOptions{};
+  options.structure.alpha = 0.0;
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace frictune
