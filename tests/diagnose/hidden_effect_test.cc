@@ -62,10 +62,13 @@ class HiddenEffects : public ::testing::Test {
 
 TEST_F(HiddenEffects, QuadraticViscousIsNamed) {
   // c_q of 0.01-0.03 N*m*s^2/rad^2: 0.25-0.75 N*m at 5 rad/s, 3-8 % of the friction there.
+  // The linear viscous term absorbs most of a small drag: at 0.05 N*m of noise on 120
+  // rows c_q = 0.01 leaves the base model within 2 % of the noise and is not named
+  // (docs/diagnosis.md, "Detection limits"), so the noise here is 0.01-0.03 N*m.
   ExpectFound({"quadratic-viscous",
                {{{"cq_pos", 0.01}, {"cq_neg", 0.01}}, {{"cq_pos", 0.02}, {"cq_neg", 0.015}},
                 {{"cq_pos", 0.03}, {"cq_neg", 0.03}}},
-               {0.02, 0.05},
+               {0.01, 0.02, 0.03},
                [] { return Sweep(); }},
               10, 9);
 }

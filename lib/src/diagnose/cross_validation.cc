@@ -19,13 +19,14 @@ constexpr int kMinRowsPerBlock = 20;
 constexpr int kSpareSpeeds = 5;
 
 // A refit from a nearby optimum converges in a few iterations; the tolerances are those
-// of a score, not of a published parameter value.
+// of a score (a relative change of J_e of 1e-7 moves the held-out RMS by far less than
+// the noise), not of a published parameter value.
 CeresIdentifier::Options RefitOptions() {
   CeresIdentifier::Options options;
-  options.max_iterations = 50;
-  options.function_tolerance = 1e-10;
-  options.gradient_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-10;
+  options.max_iterations = 25;
+  options.function_tolerance = 1e-7;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-8;
   return options;
 }
 

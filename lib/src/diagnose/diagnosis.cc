@@ -268,6 +268,17 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
         result.indistinguishable.push_back(other.name);
       }
     }
+    // A candidate that predicts the held-out rows clearly better, though it fails a rule,
+    // is evidence against naming the best qualifying one.
+    for (auto other = result.candidates.begin(); other != best; ++other) {
+      if (other->score.held_out_rms < (1.0 - options.held_out_margin) * best->score.held_out_rms) {
+        if (result.indistinguishable.empty()) result.indistinguishable.push_back(best->name);
+        result.indistinguishable.push_back(other->name);
+        result.notes.push_back(other->name + " predicts the held-out rows better than " + best->name + " (" +
+                               FormatNumber(other->score.held_out_rms) + " against " +
+                               FormatNumber(best->score.held_out_rms) + " N*m) but " + other->verdict);
+      }
+    }
     const std::string drift = DriftSignalOf(best->effect.kind);
     const auto time = data.signals.find("time");
     if (!drift.empty() && time != data.signals.end()) {

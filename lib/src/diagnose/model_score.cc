@@ -9,6 +9,12 @@
 #include "frictune/identify/uncertainty.h"
 
 namespace frictune {
+namespace {
+
+// Rows up to which the separable solver fits all of the data.
+constexpr std::size_t kExactRows = 3000;
+
+}  // namespace
 
 ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
                       const std::vector<double>* start, const CrossValidationFolds& folds) {
@@ -18,11 +24,45 @@ ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const P
   problem.bounds = bounds;
   problem.start = start;
   ModelScore score;
-  if (SeparableInapplicability(model).empty()) {
+  const bool separable = SeparableInapplicability(model).empty();
+  const CeresIdentifier ceres(CeresIdentifier::Options{});
+  if (separable && data.size() <= kExactRows) {
     score.fit = SeparableIdentifier(SeparableIdentifier::Options{}).Identify(problem);
     score.method = "separable";
+    if (start) {
+      // From the current fit the new effect only has to grow from its neutral value. With
+      // several non-linear parameters (a ripple period beside the two Stribeck speeds) the
+      // separable solver searches a coarse grid and may stop in another basin, so Ceres
+      // from the current fit checks it and the lower J_e is kept.
+      Fit local = ceres.Identify(problem);
+      if (local.cost < score.fit.cost) {
+        score.fit = std::move(local);
+        score.method = "ceres from the current fit (below separable)";
+      }
+    }
+  } else if (separable) {
+    // The separable solver evaluates the model once per linear parameter and row at every
+    // profile point: on a long log it runs on every k-th row, and Ceres refines on all rows
+    // from whichever start, that or the current fit, has the lower J_e.
+    const std::size_t stride = (data.size() + kExactRows - 1) / kExactRows;
+    ModelData subsample = data;
+    subsample.samples.clear();
+    subsample.torque.clear();
+    for (std::size_t i = 0; i < data.size(); i += stride) {
+      subsample.samples.push_back(data.samples[i]);
+      subsample.torque.push_back(data.torque[i]);
+    }
+    IdentifyProblem coarse = problem;
+    coarse.data = &subsample;
+    const std::vector<double> global = SeparableIdentifier(SeparableIdentifier::Options{}).Identify(coarse).params;
+    const ModelObjective objective(model, data);
+    const bool from_global = !start || objective.Cost(global.data()) < objective.Cost(start->data());
+    problem.start = from_global ? &global : start;
+    score.fit = ceres.Identify(problem);
+    score.method = from_global ? "separable on every " + std::to_string(stride) + "th row, then ceres"
+                               : "ceres from the current fit";
   } else {
-    score.fit = CeresIdentifier(CeresIdentifier::Options{}).Identify(problem);
+    score.fit = ceres.Identify(problem);
     score.method = start ? "ceres from the current fit" : "ceres";
   }
   score.fit.uncertainty = EstimateUncertainty(model, data, score.fit.params, bounds);

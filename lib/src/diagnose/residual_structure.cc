@@ -21,8 +21,11 @@ std::string UnitOf(const std::string& column) {
   return "";
 }
 
+// "0.01-0.08 rad/s", "-2.2 to -1.8 rad/s^2", "1.5 kg".
 std::string Range(double low, double high, const std::string& unit) {
-  return FormatNumber(low) + "-" + FormatNumber(high) + (unit.empty() ? "" : " " + unit);
+  const std::string suffix = unit.empty() ? "" : " " + unit;
+  if (FormatNumber(low) == FormatNumber(high)) return FormatNumber(low) + suffix;
+  return FormatNumber(low) + (low < 0.0 || high < 0.0 ? " to " : "-") + FormatNumber(high) + suffix;
 }
 
 SignalStructure Binned(const std::string& key, const std::string& signal, const std::string& unit,

@@ -85,8 +85,9 @@ struct Diagnosis {
 //      no-effect value (0 for a coefficient, 2 for a Stribeck exponent);
 //   4. the residual structure it targets (its signal) is no longer significant.
 // The best qualifying candidate by held-out RMS is named unless another that meets 1-3 is
-// within bic_margin of its BIC (then both are reported indistinguishable), or its signal
-// moves monotonically with time (then it is indistinguishable from a drift in time).
+// within bic_margin of its BIC, or another predicts the held-out rows better by more
+// than held_out_margin (then both are reported indistinguishable), or its signal moves
+// monotonically with time (then it is indistinguishable from a drift in time).
 // Throws DataError for too little data to cross-validate or a bad column, and
 // std::invalid_argument for bad options.
 Diagnosis Diagnose(const Measurements& data, const FrictionModel& model, const DiagnoseOptions& options);

@@ -27,9 +27,13 @@ struct ModelScore {
   std::vector<double> residuals;  // per row, in-sample
 };
 
-// Fits `model` to `data` and scores it. The fit is exact where the separable solver
-// applies (SeparableInapplicability empty); otherwise Ceres starts from `start` (the
-// current model's fit extended by the new effect's neutral values, SeededStart).
+// Fits `model` to `data` and scores it. Where the separable solver applies
+// (SeparableInapplicability empty) it gives the fit on up to 3,000 rows; with a `start`
+// (the current model's fit extended by the new effect's neutral values, SeededStart)
+// Ceres also runs from there and the fit of lower J_e is kept. On more rows the
+// separable solver fits every k-th row (3,000 in all) and Ceres refines on every row from
+// that or `start`, whichever has the lower J_e. Without the separable solver (LuGre)
+// Ceres starts from `start`, or from its own data-derived guess.
 ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
                       const std::vector<double>* start, const CrossValidationFolds& folds);
 
