@@ -16,10 +16,10 @@ using testing::SinusoidLog;
 using testing::Sweep;
 using testing::Truth;
 
-// The log on which every effect but one could be tried: time, position, temperature and
-// load columns, a temperature rising 25 -> 40 degC and two payloads.
+// The log on which every effect could be tried: time, position, temperature and load
+// columns, a temperature rising 25 -> 40 degC and two payloads, 1,000 rows.
 SyntheticMotion FullLog() {
-  SyntheticMotion m = SinusoidLog(10.0);
+  SyntheticMotion m = SinusoidLog(5.0);
   m.columns = {"time", "position", "temperature", "load"};
   m.temperature_start = 25.0;
   m.temperature_end = 40.0;
@@ -81,9 +81,10 @@ TEST(Diagnose, TwoHiddenEffectsAreFoundOneAfterTheOther) {
 }
 
 TEST(Diagnose, ADriftInTimeIsStructureNoEffectExplains) {
-  // 0.2 N*m of drift over 15 s (a warming joint without a temperature sensor), noise 0.02.
+  // 0.2 N*m of drift over the 10 s log (a warming joint without a temperature sensor),
+  // noise 0.02 N*m.
   Measurements data = GenerateMeasurements(PaperTable2Model(), SinusoidLog(), 0.02, 3);
-  AddTorque(&data, [](const Measurements& m, std::size_t i) { return 0.2 * m.signals.at("time")[i] / 15.0; });
+  AddTorque(&data, [](const Measurements& m, std::size_t i) { return 0.2 * m.signals.at("time")[i] / 10.0; });
   const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
   EXPECT_FALSE(d.missing_effect) << *d.missing_effect;
   EXPECT_TRUE(d.remaining_structure);

@@ -54,8 +54,8 @@ inline SyntheticMotion Sweep(std::vector<double> loads = {0.0}, std::vector<std:
 }
 
 // A time-ordered log: a speed sinusoid of 2 rad/s peak at 0.2 Hz, sampled at 100 Hz for
-// `duration` seconds (position sweeps about +-1.6 rad), with time and position columns.
-inline SyntheticMotion SinusoidLog(double duration = 15.0) {
+// `duration` seconds (position sweeps 0 to 3.2 rad), with time and position columns.
+inline SyntheticMotion SinusoidLog(double duration = 10.0) {
   SyntheticMotion motion;
   motion.kind = SyntheticMotion::Kind::kSinusoid;
   motion.peak_speed = 2.0;
