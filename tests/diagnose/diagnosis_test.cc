@@ -27,10 +27,11 @@ SyntheticMotion FullLog() {
   return m;
 }
 
-class Statistical : public ::testing::Test {
+// Tests that run many fits of logs: skipped in the sanitizer build, where they take minutes.
+class LongDiagnosis : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (testing::kSanitized) GTEST_SKIP() << "statistical test of many fits; the optimised build runs it";
+    if (testing::kSanitized) GTEST_SKIP() << "many fits of long logs; the optimised build runs them";
   }
 };
 
@@ -48,13 +49,13 @@ int NamedInDraws(const SyntheticMotion& motion, int draws) {
   return named;
 }
 
-TEST_F(Statistical, NothingHiddenInASweepNamesNothing) { EXPECT_LE(NamedInDraws(Sweep(), 40), 2); }
+TEST_F(LongDiagnosis, NothingHiddenInASweepNamesNothing) { EXPECT_LE(NamedInDraws(Sweep(), 40), 2); }
 
-TEST_F(Statistical, NothingHiddenInALogWithEveryColumnNamesNothing) {
+TEST_F(LongDiagnosis, NothingHiddenInALogWithEveryColumnNamesNothing) {
   EXPECT_LE(NamedInDraws(FullLog(), 40), 2);
 }
 
-TEST(Diagnose, TwoHiddenEffectsAreFoundOneAfterTheOther) {
+TEST_F(LongDiagnosis, TwoHiddenEffectsAreFoundOneAfterTheOther) {
   const ParameterizedModel truth =
       Truth({ParseEffect("quadratic-viscous"), ParseEffect("load-dependent")},
             {{"cq_pos", 0.02}, {"cq_neg", 0.02}, {"kc_load", 0.2}, {"ks_load", 0.1}});
@@ -80,7 +81,7 @@ TEST(Diagnose, TwoHiddenEffectsAreFoundOneAfterTheOther) {
   EXPECT_TRUE(steps[2].model_after.Has(EffectKind::kLoadDependent));
 }
 
-TEST(Diagnose, ADriftInTimeIsStructureNoEffectExplains) {
+TEST_F(LongDiagnosis, ADriftInTimeIsStructureNoEffectExplains) {
   // 0.2 N*m of drift over the 10 s log (a warming joint without a temperature sensor),
   // noise 0.02 N*m.
   Measurements data = GenerateMeasurements(PaperTable2Model(), SinusoidLog(), 0.02, 3);
@@ -94,7 +95,7 @@ TEST(Diagnose, ADriftInTimeIsStructureNoEffectExplains) {
   EXPECT_TRUE(time->significant);
 }
 
-TEST(Diagnose, TemperatureRisingWithTimeIsIndistinguishableFromADrift) {
+TEST_F(LongDiagnosis, TemperatureRisingWithTimeIsIndistinguishableFromADrift) {
   SyntheticMotion motion = SinusoidLog();
   motion.columns = {"time", "position", "temperature"};
   motion.temperature_start = 25.0;
