@@ -41,6 +41,7 @@ void AddReportOption(CLI::App& command, std::string* path);
 void WriteResult(const std::string& kind, const std::string& input, nlohmann::json result,
                  const std::string& json_path, const std::string& report_path);
 void AddEffectsCommand(CLI::App& app, Runner* runner);
+void AddDiagnoseCommand(CLI::App& app, Runner* runner);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);

@@ -60,7 +60,9 @@ struct Projection {
         for (int j = first; j < std::min(m, first + kChunk); ++j) A(r, j) = torque.v[j - first];
       }
     }
-    const Eigen::MatrixXd G = A.transpose() * A;
+    // A coefficient-wise product: Eigen's GEMM would fork OpenMP threads for these few
+    // columns on every profile evaluation, which costs far more than the product itself.
+    const Eigen::MatrixXd G = A.transpose().lazyProduct(A);
     const Eigen::VectorXd g = A.transpose() * b;
     const Eigen::VectorXd theta = BoundedLeastSquares(G, g, lower, upper);
     for (int j = 0; j < m; ++j) point[linear[j]] = theta[j];
