@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace frictune {
@@ -17,6 +18,13 @@ enum class SearchScale { kLinear, kLog };
 
 // One parameter of a friction model.
 struct ParameterSpec {
+  ParameterSpec() = default;
+  ParameterSpec(std::string name_, std::string unit_, std::string meaning_,
+                ParameterGroup group_ = ParameterGroup::kShared,
+                SearchScale scale_ = SearchScale::kLinear, bool linear_ = true)
+      : name(std::move(name_)), unit(std::move(unit_)), meaning(std::move(meaning_)),
+        group(group_), scale(scale_), linear(linear_) {}
+
   std::string name;     // as in the JSON and on the command line, e.g. "vs_pos"
   std::string unit;     // SI, e.g. "rad/s"
   std::string meaning;  // what it is, in a few words
