@@ -15,6 +15,8 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner);
 void AddCompareCommand(CLI::App& app, Runner* runner);
 void AddGenerateCommand(CLI::App& app, Runner* runner);
 void AddSimulateCommand(CLI::App& app, Runner* runner);
+void AddBatchCommand(CLI::App& app, Runner* runner);
+void AddMergeCommand(CLI::App& app, Runner* runner);
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);

@@ -3,13 +3,19 @@
 #include <cstdio>
 #include <map>
 
-#include "frictune/data/csv_reader.h"
+#include "frictune/data/csv_text.h"
 
 namespace frictune::cli {
 
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
-  PipelineOptions& p = settings->pipeline;
   command.add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
+  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
+  command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
+  AddFitOptions(command, settings);
+}
+
+void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
+  PipelineOptions& p = settings->pipeline;
   command.add_option("--seed", p.ga.seed, "Random seed (GA and stochastic NLopt algorithms)")
       ->capture_default_str();
   command.add_option("--bound", settings->bounds,
@@ -17,8 +23,6 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
                      "defaults scale with the data: Fc,Fs in [0, 2 max|torque|],\n"
                      "vs in [min|speed|/10, 2 max|speed|], sigma in [0, 2 max|torque|/max|speed|]");
   AddDriveOptions(command, &settings->drive);
-  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
-  command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
   const std::string ga = "GA (ga)";
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")
@@ -147,13 +151,10 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
 }
 
 LoadedProblem LoadProblem(const IdentifierSettings& settings) {
-  LoadedProblem problem;
-  problem.data = ReadMeasurementsCsv(settings.data_path, settings.drive, &problem.warnings);
-  CheckIdentifiable(problem.data, &problem.warnings);
+  LoadedProblem problem = PrepareIdentifyInput(ReadTextFile(settings.data_path),
+                                               settings.data_path, settings.drive,
+                                               settings.bounds);
   PrintWarnings(problem.warnings);
-  problem.bounds = DefaultStribeckBounds(problem.data);
-  for (const auto& assignment : settings.bounds) problem.bounds.Apply(assignment);
-  problem.bounds.Validate();
   return problem;
 }
 

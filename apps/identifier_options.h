@@ -8,6 +8,7 @@
 #include "frictune/data/drive.h"
 #include "frictune/data/measurements.h"
 #include "command.h"
+#include "frictune/fleet/identify_joint.h"
 #include "frictune/identify/pipeline.h"
 
 namespace frictune::cli {
@@ -23,8 +24,11 @@ struct IdentifierSettings {
   bool quiet = false;
 };
 
-// Adds DATA.csv, --bound, the drive, --seed, --json, --quiet and the GA, Ceres and NLopt
-// options.
+// Adds what decides the fit of one log: --bound, the drive, --seed and the GA, Ceres and
+// NLopt options.
+void AddFitOptions(CLI::App& command, IdentifierSettings* settings);
+
+// Adds DATA.csv, --json, --quiet and the fit options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // Before a run: the NLopt seed follows --seed, and the GA reports its progress to
@@ -38,11 +42,7 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
 
 // Reads the data (printing its warnings) and builds the search box from the defaults and
 // --bound. Throws DataError or std::invalid_argument.
-struct LoadedProblem {
-  Measurements data;
-  StribeckBounds bounds;
-  std::vector<std::string> warnings;
-};
+using LoadedProblem = IdentifyInput;
 LoadedProblem LoadProblem(const IdentifierSettings& settings);
 
 }  // namespace frictune::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   frictune::cli::AddCompareCommand(app, &runner);
   frictune::cli::AddGenerateCommand(app, &runner);
   frictune::cli::AddSimulateCommand(app, &runner);
+  frictune::cli::AddBatchCommand(app, &runner);
+  frictune::cli::AddMergeCommand(app, &runner);
 
   try {
     app.parse(argc, argv);

@@ -1,1 +1,2 @@
-target_sources(frictune PRIVATE drive.cc measurements.cc parse_number.cc csv_reader.cc synthetic.cc)
+target_sources(frictune PRIVATE drive.cc measurements.cc parse_number.cc csv_text.cc csv_reader.cc
+                               synthetic.cc)

@@ -1,63 +1,31 @@
 #include "frictune/data/csv_reader.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
+#include "frictune/data/csv_text.h"
 #include "frictune/data/parse_number.h"
 
 namespace frictune {
 namespace {
 
-std::string Trim(const std::string& text) {
-  const char* blanks = " \t\r";
-  const auto first = text.find_first_not_of(blanks);
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(blanks);
-  return text.substr(first, last - first + 1);
-}
-
-std::vector<std::string> SplitCells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    cells.push_back(Trim(line.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
-[[noreturn]] void Fail(const std::string& source, int line, int column,
-                       const std::string& message) {
-  std::ostringstream text;
-  text << source;
-  if (line > 0) text << ':' << line;
-  if (column > 0) text << ':' << column;
-  text << ": " << message;
-  throw DataError(text.str());
-}
-
 double ParseCell(const std::string& cell, const std::string& source, int line, int column,
                  const std::string& column_name) {
-  if (cell.empty()) Fail(source, line, column, "empty cell in column '" + column_name + "'");
+  if (cell.empty()) ThrowDataError(source, line, column, "empty cell in column '" + column_name + "'");
   double value = 0.0;
   switch (ParseNumber(cell, &value)) {
     case NumberParse::kOk:
       return value;
     case NumberParse::kOutOfRange:
-      Fail(source, line, column, "'" + cell + "' is out of the range of a double");
+      ThrowDataError(source, line, column, "'" + cell + "' is out of the range of a double");
     case NumberParse::kNotFinite:
-      Fail(source, line, column, "'" + cell + "' is not a finite number");
+      ThrowDataError(source, line, column, "'" + cell + "' is not a finite number");
     case NumberParse::kNotANumber:
       break;
   }
-  Fail(source, line, column, "'" + cell + "' is not a number");
+  ThrowDataError(source, line, column, "'" + cell + "' is not a number");
 }
 
 std::string ListLines(const std::vector<int>& lines) {
@@ -73,34 +41,27 @@ std::string ListLines(const std::vector<int>& lines) {
 Measurements ParseMeasurementsCsv(const std::string& text, const std::string& source,
                                   const Drive& drive, std::vector<std::string>* warnings) {
   drive.Validate();
-  std::istringstream stream(text);
-  std::string raw;
-  int line_number = 0;
-  int header_line = 0;
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;
   std::vector<int> row_lines;
+  int header_line = 0;
 
-  while (std::getline(stream, raw)) {
-    ++line_number;
-    // Spreadsheets often start UTF-8 files with a byte-order mark; it is not data.
-    if (line_number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);
-    const std::string line = Trim(raw);
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = SplitCells(line);
+  for (const CsvLine& csv_line : SplitCsvText(text)) {
+    const int line_number = csv_line.line;
+    const std::vector<std::string>& cells = csv_line.cells;
     if (header.empty()) {
       header_line = line_number;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c].empty()) Fail(source, line_number, c + 1, "empty column name in header");
+        if (cells[c].empty()) ThrowDataError(source, line_number, c + 1, "empty column name in header");
         double ignored = 0.0;
         if (ParseNumber(cells[c], &ignored) == NumberParse::kOk) {
-          Fail(source, line_number, c + 1,
+          ThrowDataError(source, line_number, c + 1,
                "expected a header line naming the columns, found the number '" + cells[c] +
                    "'");
         }
         for (std::size_t earlier = 0; earlier < c; ++earlier) {
           if (cells[earlier] == cells[c]) {
-            Fail(source, line_number, c + 1,
+            ThrowDataError(source, line_number, c + 1,
                  "duplicate column '" + cells[c] + "' (also column " +
                      std::to_string(earlier + 1) + ")");
           }
@@ -111,7 +72,7 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
       continue;
     }
     if (cells.size() != header.size()) {
-      Fail(source, line_number, 0,
+      ThrowDataError(source, line_number, 0,
            "row has " + std::to_string(cells.size()) + " cells, the header has " +
                std::to_string(header.size()));
     }
@@ -120,9 +81,8 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
     }
     row_lines.push_back(line_number);
   }
-  if (stream.bad()) Fail(source, 0, 0, "read error");
-  if (line_number == 0) Fail(source, 0, 0, "file is empty");
-  if (header.empty()) Fail(source, 0, 0, "no header line (the file holds only comments)");
+  if (text.empty()) ThrowDataError(source, 0, 0, "file is empty");
+  if (header.empty()) ThrowDataError(source, 0, 0, "no header line (the file holds only comments)");
 
   auto find_column = [&](const std::string& name) -> int {
     for (std::size_t c = 0; c < header.size(); ++c) {
@@ -139,15 +99,15 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
     return names;
   };
   if (speed_column < 0) {
-    Fail(source, header_line, 0,
+    ThrowDataError(source, header_line, 0,
          "missing required column 'speed' (the header has: " + header_list() + ")");
   }
   if (torque_column < 0 && current_column < 0) {
-    Fail(source, header_line, 0,
+    ThrowDataError(source, header_line, 0,
          "missing required column: one of 'torque' or 'current' (the header has: " +
              header_list() + ")");
   }
-  if (row_lines.empty()) Fail(source, header_line, 0, "header but no data rows");
+  if (row_lines.empty()) ThrowDataError(source, header_line, 0, "header but no data rows");
   if (torque_column >= 0 && current_column >= 0 && warnings) {
     warnings->push_back(source + ": both 'torque' and 'current' are present; using 'torque'");
   }
@@ -175,17 +135,13 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
                         " row(s) with zero speed, where friction is not defined by a steady "
                         "speed (line " + ListLines(zero_speed_lines) + ")");
   }
-  if (data.size() == 0) Fail(source, 0, 0, "no rows with non-zero speed");
+  if (data.size() == 0) ThrowDataError(source, 0, 0, "no rows with non-zero speed");
   return data;
 }
 
 Measurements ReadMeasurementsCsv(const std::string& path, const Drive& drive,
                                  std::vector<std::string>* warnings) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) Fail(path, 0, 0, std::string("cannot open file (") + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return ParseMeasurementsCsv(text.str(), path, drive, warnings);
+  return ParseMeasurementsCsv(ReadTextFile(path), path, drive, warnings);
 }
 
 std::string FormatMeasurementsCsv(const Measurements& data,

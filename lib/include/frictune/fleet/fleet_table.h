@@ -1,0 +1,51 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "frictune/fleet/drift.h"
+
+namespace frictune {
+
+// One joint of a merged fleet.
+struct FleetRow {
+  std::string joint;
+  std::string command;
+  std::vector<std::pair<std::string, std::string>> metadata;
+  std::optional<double> rms;                 // [N*m]; none for an error record
+  std::vector<std::pair<std::string, nlohmann::json>> params;  // name -> value or null
+  std::optional<std::string> error;
+  // Diagnose results only: the effect the diagnosis found missing, "" when none.
+  std::optional<std::string> missing_effect;
+  std::map<std::string, ParameterDrift> drift;  // empty without a reference
+  bool flagged = false;                         // some parameter's drift is flagged
+};
+
+// Reads every record of a result folder (files DIR/*.json of kind kFleetRecordKind) and
+// computes each joint's drift against its reference. Rows come flagged joints first,
+// then failed joints, then the rest, each group by joint id: the order depends only on
+// the records, never on how the batch was sharded. Throws std::invalid_argument naming a
+// file that is not valid JSON, and a JSON file that is not a record.
+std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& drift);
+
+// The merge JSON of the contract: {"joints": [...], "summary": {...}, "drift_options"}.
+// Each joint has joint, rms, params, error, flagged, drift (name -> change, relative, z,
+// flagged, reference, value), metadata, command, and missing_effect where diagnosed.
+nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions& drift);
+
+// One CSV line per joint in the same order: joint, flagged, error, rms, missing_effect,
+// the metadata columns, each parameter, then per parameter with drift its change and z,
+// and `moved` (the flagged parameters and their relative change).
+std::string FormatFleetCsv(const std::vector<FleetRow>& rows);
+
+// The terminal summary: counts, then each flagged joint with the parameters that moved,
+// by how much and how significantly, then each failed joint with its reason (up to
+// `max_listed` of each, 0 = all).
+std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t max_listed);
+
+}  // namespace frictune

@@ -1,0 +1,131 @@
+#include "frictune/fleet/batch.h"
+
+#include <omp.h>
+
+#include <exception>
+#include <stdexcept>
+
+#include "frictune/data/csv_text.h"
+#include "frictune/fleet/content_hash.h"
+#include "frictune/fleet/drift.h"
+#include "frictune/validation.h"
+
+namespace frictune {
+namespace {
+
+enum class Outcome { kComputed, kSkipped, kFailed };
+
+// A file's text, or the reason it cannot be read in `*error` (left as it is on success).
+std::string ReadOrExplain(const std::string& path, std::string* error) {
+  try {
+    return ReadTextFile(path);
+  } catch (const std::exception& failure) {
+    if (error->empty()) *error = failure.what();
+    return "";
+  }
+}
+
+Outcome RunJoint(const ManifestEntry& entry, const JointAnalysis& analysis,
+                 const ResultStore& store, const BatchOptions& options) {
+  JointInput input{options.command, options.options, "", ""};
+  if (!entry.error.empty()) {
+    // A bad manifest row costs nothing to record again, and its record must follow the
+    // manifest as soon as the row is mended.
+    store.Write(entry, input, nullptr, entry.error, nullptr);
+    return Outcome::kFailed;
+  }
+  std::string error;
+  const std::string text = ReadOrExplain(entry.data_path, &error);
+  if (error.empty()) input.data_hash = ContentHash(text);
+  std::string reference_text;
+  if (!entry.reference_path.empty()) {
+    std::string reference_error;
+    reference_text = ReadOrExplain(entry.reference_path, &reference_error);
+    if (reference_error.empty()) {
+      input.reference_hash = ContentHash(reference_text);
+    } else if (error.empty()) {
+      error = "reference " + reference_error;
+    }
+  }
+  if (store.IsCurrent(entry.joint, input)) return Outcome::kSkipped;
+
+  nlohmann::json reference = nullptr;
+  if (error.empty() && !entry.reference_path.empty()) {
+    try {
+      const nlohmann::json parsed = nlohmann::json::parse(reference_text);
+      reference = EstimatesToJson(EstimatesFromFitJson(parsed, entry.reference_path));
+      reference["source"] = entry.reference_path;
+    } catch (const nlohmann::json::parse_error& failure) {
+      error = "reference " + entry.reference_path + ": not valid JSON (" + failure.what() + ")";
+    } catch (const std::exception& failure) {
+      error = std::string("reference ") + failure.what();
+    }
+  }
+  nlohmann::json result = nullptr;
+  if (error.empty()) {
+    try {
+      result = analysis(text, entry.data_path);
+    } catch (const std::exception& failure) {
+      error = failure.what();
+    }
+  }
+  store.Write(entry, input, result, error, reference);
+  return error.empty() ? Outcome::kComputed : Outcome::kFailed;
+}
+
+}  // namespace
+
+void BatchOptions::Validate() const {
+  RequireAtLeast("jobs", jobs, 0);
+  if (command.empty()) throw std::invalid_argument("batch command is empty");
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("shard " + shard.ToString() + " is not I/N with 0 <= I < N");
+  }
+}
+
+BatchProgress RunBatch(const Manifest& manifest, const JointAnalysis& analysis,
+                       const ResultStore& store, const BatchOptions& options) {
+  options.Validate();
+  std::vector<const ManifestEntry*> selected;
+  for (std::size_t k = 0; k < manifest.entries.size(); ++k) {
+    if (options.shard.Contains(k)) selected.push_back(&manifest.entries[k]);
+  }
+  BatchProgress progress;
+  progress.total = selected.size();
+  const int threads = options.jobs > 0 ? options.jobs : omp_get_num_procs();
+  std::exception_ptr write_failure;
+  const long long count = static_cast<long long>(selected.size());
+  // Joints take very different times (a bad row is instant, a GA run is not), so each
+  // thread takes the next joint when it is free.
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (long long k = 0; k < count; ++k) {
+    Outcome outcome = Outcome::kFailed;
+    bool written = true;
+    try {
+      outcome = RunJoint(*selected[k], analysis, store, options);
+    } catch (...) {
+      // Only a record that cannot be written reaches here; exceptions must not cross the
+      // OpenMP region, so the first is kept and rethrown after it.
+#pragma omp critical(frictune_batch_failure)
+      if (!write_failure) write_failure = std::current_exception();
+      written = false;
+    }
+#pragma omp critical(frictune_batch_progress)
+    {
+      if (written) {
+        ++progress.finished;
+        if (outcome == Outcome::kSkipped) {
+          ++progress.skipped;
+        } else {
+          ++progress.computed;
+          if (outcome == Outcome::kFailed) ++progress.failed;
+        }
+        if (options.progress) options.progress(progress);
+      }
+    }
+  }
+  if (write_failure) std::rethrow_exception(write_failure);
+  return progress;
+}
+
+}  // namespace frictune

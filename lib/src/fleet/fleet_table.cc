@@ -1,0 +1,285 @@
+#include "frictune/fleet/fleet_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "frictune/fleet/result_store.h"
+
+namespace frictune {
+namespace {
+
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// The fit inside a command's result: identify's result is the fit; a result with a
+// `base` fit (diagnose) is read through it.
+const nlohmann::json* FitOf(const nlohmann::json& result) {
+  if (result.is_object() && result.contains("params")) return &result;
+  if (result.is_object() && result.contains("base") && result.at("base").is_object() &&
+      result.at("base").contains("params")) {
+    return &result.at("base");
+  }
+  return nullptr;
+}
+
+FleetRow RowFromRecord(const nlohmann::json& record, const std::string& path,
+                       const DriftOptions& drift) {
+  FleetRow row;
+  row.joint = record.value("joint", "");
+  row.command = record.value("command", "");
+  if (record.contains("metadata") && record.at("metadata").is_object()) {
+    for (const auto& [column, value] : record.at("metadata").items()) {
+      row.metadata.emplace_back(column, value.is_string() ? value.get<std::string>() : value.dump());
+    }
+  }
+  if (record.contains("error") && record.at("error").is_string()) {
+    row.error = record.at("error").get<std::string>();
+    return row;
+  }
+  const nlohmann::json& result = record.contains("result") ? record.at("result") : nlohmann::json();
+  if (result.is_object() && result.contains("missing_effect")) {
+    const nlohmann::json& effect = result.at("missing_effect");
+    row.missing_effect = effect.is_string() ? effect.get<std::string>() : "";
+  }
+  const nlohmann::json* fit = FitOf(result);
+  if (!fit) {
+    row.error = path + ": the record has neither an error nor a result with 'params'";
+    return row;
+  }
+  if (fit->contains("rms") && fit->at("rms").is_number()) row.rms = fit->at("rms").get<double>();
+  for (const auto& [name, value] : fit->at("params").items()) row.params.emplace_back(name, value);
+  if (record.contains("reference") && record.at("reference").is_object()) {
+    row.drift = ComputeDrift(EstimatesFromFitJson(*fit, path),
+                             EstimatesFromFitJson(record.at("reference"), path), drift);
+    row.flagged = std::any_of(row.drift.begin(), row.drift.end(),
+                              [](const auto& entry) { return entry.second.flagged; });
+  }
+  return row;
+}
+
+int Group(const FleetRow& row) { return row.flagged ? 0 : row.error ? 1 : 2; }
+
+std::string CsvCell(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string Format(double value) {
+  if (!std::isfinite(value)) return "";
+  std::ostringstream text;
+  text << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
+  return text.str();
+}
+
+std::string Percent(double relative) {
+  std::ostringstream text;
+  text << std::showpos << std::fixed << std::setprecision(1) << 100.0 * relative << "%";
+  return text.str();
+}
+
+// Names in the order they first appear over the rows.
+template <typename Get>
+std::vector<std::string> Union(const std::vector<FleetRow>& rows, Get get) {
+  std::vector<std::string> names;
+  for (const auto& row : rows) {
+    for (const std::string& name : get(row)) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& drift) {
+  drift.Validate();
+  if (!std::filesystem::is_directory(folder)) {
+    throw std::invalid_argument(folder + ": not a folder of fleet results");
+  }
+  std::vector<std::filesystem::path> paths;
+  for (const auto& item : std::filesystem::directory_iterator(folder)) {
+    if (item.is_regular_file() && item.path().extension() == ".json") paths.push_back(item.path());
+  }
+  std::vector<FleetRow> rows;
+  for (const auto& path : paths) {
+    std::ifstream file(path);
+    nlohmann::json record;
+    try {
+      record = nlohmann::json::parse(file);
+    } catch (const nlohmann::json::parse_error& error) {
+      throw std::invalid_argument(path.string() + ": not valid JSON (" + error.what() + ")");
+    }
+    if (!record.is_object() || record.value("kind", "") != kFleetRecordKind) {
+      throw std::invalid_argument(path.string() + ": not a frictune fleet record (no \"kind\": \"" +
+                                  kFleetRecordKind + "\")");
+    }
+    rows.push_back(RowFromRecord(record, path.string(), drift));
+  }
+  std::sort(rows.begin(), rows.end(), [](const FleetRow& a, const FleetRow& b) {
+    return Group(a) != Group(b) ? Group(a) < Group(b) : a.joint < b.joint;
+  });
+  return rows;
+}
+
+nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions& drift) {
+  nlohmann::json joints = nlohmann::json::array();
+  std::size_t failed = 0;
+  std::size_t flagged = 0;
+  std::size_t with_reference = 0;
+  for (const auto& row : rows) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [name, value] : row.params) params[name] = value;
+    nlohmann::json moved = nlohmann::json::object();
+    for (const auto& [name, d] : row.drift) {
+      moved[name] = {{"change", d.change},       {"relative", Number(d.relative)},
+                     {"z", Number(d.z)},         {"flagged", d.flagged},
+                     {"reference", d.reference}, {"value", d.value}};
+    }
+    nlohmann::json metadata = nlohmann::json::object();
+    for (const auto& [column, value] : row.metadata) metadata[column] = value;
+    nlohmann::json joint = {
+        {"joint", row.joint},
+        {"command", row.command},
+        {"rms", row.rms ? nlohmann::json(*row.rms) : nlohmann::json(nullptr)},
+        {"params", params},
+        {"error", row.error ? nlohmann::json(*row.error) : nlohmann::json(nullptr)},
+        {"flagged", row.flagged},
+        {"drift", moved},
+        {"metadata", metadata},
+    };
+    if (row.missing_effect) {
+      joint["missing_effect"] =
+          row.missing_effect->empty() ? nlohmann::json(nullptr) : nlohmann::json(*row.missing_effect);
+    }
+    joints.push_back(joint);
+    failed += row.error ? 1 : 0;
+    flagged += row.flagged ? 1 : 0;
+    with_reference += row.drift.empty() ? 0 : 1;
+  }
+  return {{"joints", joints},
+          {"summary",
+           {{"joints", rows.size()},
+            {"failed", failed},
+            {"flagged", flagged},
+            {"with_reference", with_reference}}},
+          {"drift_options",
+           {{"z_threshold", drift.z_threshold}, {"relative_threshold", drift.relative_threshold}}}};
+}
+
+std::string FormatFleetCsv(const std::vector<FleetRow>& rows) {
+  const auto metadata = Union(rows, [](const FleetRow& row) {
+    std::vector<std::string> names;
+    for (const auto& [column, value] : row.metadata) names.push_back(column);
+    return names;
+  });
+  const auto params = Union(rows, [](const FleetRow& row) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : row.params) names.push_back(name);
+    return names;
+  });
+  const auto drifted = Union(rows, [](const FleetRow& row) {
+    std::vector<std::string> names;
+    for (const auto& [name, d] : row.drift) names.push_back(name);
+    return names;
+  });
+  const bool diagnosed = std::any_of(rows.begin(), rows.end(),
+                                     [](const FleetRow& row) { return row.missing_effect.has_value(); });
+  std::ostringstream csv;
+  csv << "joint,flagged,error,rms";
+  if (diagnosed) csv << ",missing_effect";
+  for (const auto& column : metadata) csv << ',' << CsvCell(column);
+  for (const auto& name : params) csv << ',' << name;
+  for (const auto& name : drifted) csv << ",drift_" << name << "_change,drift_" << name << "_z";
+  csv << ",moved\n";
+  for (const auto& row : rows) {
+    csv << CsvCell(row.joint) << ',' << (row.flagged ? "true" : "false") << ','
+        << CsvCell(row.error.value_or("")) << ',' << (row.rms ? Format(*row.rms) : "");
+    if (diagnosed) csv << ',' << CsvCell(row.missing_effect.value_or(""));
+    for (const auto& column : metadata) {
+      const auto found = std::find_if(row.metadata.begin(), row.metadata.end(),
+                                      [&](const auto& entry) { return entry.first == column; });
+      csv << ',' << (found == row.metadata.end() ? "" : CsvCell(found->second));
+    }
+    for (const auto& name : params) {
+      const auto found = std::find_if(row.params.begin(), row.params.end(),
+                                      [&](const auto& entry) { return entry.first == name; });
+      const bool known = found != row.params.end() && found->second.is_number();
+      csv << ',' << (known ? Format(found->second.get<double>()) : "");
+    }
+    std::string moved;
+    for (const auto& name : drifted) {
+      const auto found = row.drift.find(name);
+      if (found == row.drift.end()) {
+        csv << ",,";
+        continue;
+      }
+      csv << ',' << Format(found->second.change) << ',' << Format(found->second.z);
+      if (found->second.flagged) {
+        moved += (moved.empty() ? "" : ";") + name + " " + Percent(found->second.relative);
+      }
+    }
+    csv << ',' << CsvCell(moved) << '\n';
+  }
+  return csv.str();
+}
+
+std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t max_listed) {
+  std::size_t failed = 0;
+  std::size_t flagged = 0;
+  std::size_t with_reference = 0;
+  for (const auto& row : rows) {
+    failed += row.error ? 1 : 0;
+    flagged += row.flagged ? 1 : 0;
+    with_reference += row.drift.empty() ? 0 : 1;
+  }
+  std::ostringstream text;
+  text << rows.size() << " joints: " << rows.size() - failed << " analysed, " << failed
+       << " failed; " << flagged << " of " << with_reference
+       << " with a reference flagged for drift\n";
+  const auto listed = [&](std::size_t shown) { return max_listed == 0 || shown < max_listed; };
+  std::size_t shown = 0;
+  if (flagged > 0) text << "\nflagged (parameter: change, relative change, z):\n";
+  for (const auto& row : rows) {
+    if (!row.flagged) continue;
+    if (!listed(shown++)) {
+      text << "  ... and " << flagged - max_listed << " more\n";
+      break;
+    }
+    text << "  " << row.joint;
+    std::string separator = "  ";
+    for (const auto& [name, d] : row.drift) {
+      if (!d.flagged) continue;
+      std::ostringstream part;
+      part << std::showpos << std::setprecision(4) << d.change << std::noshowpos << " ("
+           << Percent(d.relative) << ", z " << std::fixed << std::setprecision(1) << d.z << ")";
+      text << separator << name << " " << part.str();
+      separator = ", ";
+    }
+    text << '\n';
+  }
+  shown = 0;
+  if (failed > 0) text << "\nfailed:\n";
+  for (const auto& row : rows) {
+    if (!row.error) continue;
+    if (!listed(shown++)) {
+      text << "  ... and " << failed - max_listed << " more\n";
+      break;
+    }
+    text << "  " << row.joint << ": " << *row.error << '\n';
+  }
+  return text.str();
+}
+
+}  // namespace frictune
