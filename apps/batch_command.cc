@@ -25,6 +25,7 @@ struct BatchCommandOptions {
   int jobs = 0;
   IdentifierSettings settings;  // the fit options of identify
   std::string canonical;        // the options that decide a result, as text
+  Shard resolved_shard;
 };
 
 Shard ResolveShard(const std::string& text) {
@@ -67,7 +68,7 @@ class BatchReporter {
 };
 
 int RunBatchCommand(BatchCommandOptions options) {
-  const Shard shard = ResolveShard(options.shard);
+  const Shard shard = options.resolved_shard;
   const Manifest manifest = ReadManifest(options.manifest_path);
   const ResultStore store(options.out);
   PipelineOptions pipeline_options = options.settings.pipeline;
@@ -147,7 +148,7 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
   // The thread count of the GA never changes a result, so it is not part of the input.
   command->get_option("--threads")->configurable(false);
   command->callback([options, command, runner] {
-    if (options->shard != "auto") ResolveShard(options->shard);
+    options->resolved_shard = ResolveShard(options->shard);
     CheckMethods("--method", {options->method}, options->settings.pipeline);
     options->canonical = command->config_to_str(/*default_also=*/true);
     *runner = [options] { return RunBatchCommand(*options); };

@@ -21,6 +21,7 @@ add_subdirectory(report)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(fleet)
 add_subdirectory(apps)
 
 gtest_discover_tests(frictune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
