@@ -20,3 +20,8 @@ if(pagmo_FOUND)
 else()
   message(STATUS "pagmo2 not found: genetic_identify_benchmark runs without the pagmo comparison")
 endif()
+
+# The fleet end to end through the frictune command.
+frictune_add_benchmark(fleet_benchmark fleet_benchmark.cc)
+target_compile_definitions(fleet_benchmark PRIVATE FRICTUNE_CLI="$<TARGET_FILE:frictune_cli>")
+add_dependencies(fleet_benchmark frictune_cli)
