@@ -150,6 +150,14 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
   command->callback([options, command, runner] {
     options->resolved_shard = ResolveShard(options->shard);
     CheckMethods("--method", {options->method}, options->settings.pipeline);
+    // A misspelt bound would otherwise fail every joint of the fleet, one record at a time.
+    for (const auto& assignment : options->settings.bounds) {
+      try {
+        StribeckBounds().Apply(assignment);
+      } catch (const std::invalid_argument& error) {
+        throw CLI::ValidationError("--bound " + assignment, error.what());
+      }
+    }
     options->canonical = command->config_to_str(/*default_also=*/true);
     *runner = [options] { return RunBatchCommand(*options); };
   });

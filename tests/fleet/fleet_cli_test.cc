@@ -293,6 +293,9 @@ TEST(FleetCliUsage, BadShardsAreUsageErrorsNamingTheValue) {
   EXPECT_EQ(no_slurm.exit_code, 2);
   EXPECT_NE(no_slurm.output.find("SLURM_ARRAY_TASK_ID is not set"), std::string::npos)
       << no_slurm.output;
+  const auto bound = Frictune("batch m.csv --out o --bound Fc_up=0:1");
+  EXPECT_EQ(bound.exit_code, 2);
+  EXPECT_NE(bound.output.find("--bound Fc_up=0:1"), std::string::npos) << bound.output;
   const auto missing = Frictune("batch /nonexistent/m.csv --out o --method separable");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("/nonexistent/m.csv: cannot open file"), std::string::npos);
