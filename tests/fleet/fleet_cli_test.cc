@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <thread>
 
@@ -158,6 +159,9 @@ TEST_F(FleetCli, FourShardsAtOnceMergeToTheUnshardedTableAndFlagTheWornJoints) {
     }
   }
   const int worn = kJoints / 5;
+  std::cout << "fleet of " << kJoints << ": " << worn_flagged << " of " << worn
+            << " worn joints flagged, " << false_flags << " of " << kJoints - worn
+            << " others\n";
   EXPECT_GE(worn_flagged, static_cast<int>(std::ceil(0.95 * worn)));
   EXPECT_LE(false_flags, static_cast<int>(0.05 * (kJoints - worn)));
   EXPECT_EQ(fleet["summary"]["flagged"], worn_flagged + false_flags);
