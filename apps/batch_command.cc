@@ -125,18 +125,21 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
   command->add_option("--out", options->out, "Folder of the per-joint results")
       ->required()
       ->configurable(false);
-  command->add_option("--shard", options->shard,
-                      "I/N: run the entries k with k mod N == I (0 <= I < N);\n"
-                      "auto: I and N from the Slurm job array (SLURM_ARRAY_TASK_ID, _MIN,\n"
-                      "_COUNT or _MAX)")
+  command
+      ->add_option("--shard", options->shard,
+                   "I/N: run the entries k with k mod N == I (0 <= I < N);\n"
+                   "auto: I and N from the Slurm job array (SLURM_ARRAY_TASK_ID, _MIN,\n"
+                   "_COUNT or _MAX)")
       ->capture_default_str()
       ->configurable(false);
-  command->add_option("--command", options->command,
-                      "identify (diagnose is planned: it needs the diagnose command)")
+  command
+      ->add_option("--command", options->command,
+                   "identify (diagnose is planned: it needs the diagnose command)")
       ->check(CLI::IsMember({"identify"}))
       ->capture_default_str();
-  command->add_option("--method", options->method,
-                      "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
+  command
+      ->add_option("--method", options->method,
+                   "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "Joints analysed at once (0 = every core)")
       ->check(CLI::NonNegativeNumber)

@@ -19,9 +19,10 @@ struct MergeOptions {
 
 int RunMerge(const MergeOptions& options) {
   const std::vector<FleetRow> rows = ReadFleet(options.folder, options.drift);
-  std::cout << "frictune merge: " << options.folder << " (drift flagged at |z| >= "
-            << options.drift.z_threshold << " and |change| >= "
-            << 100.0 * options.drift.relative_threshold << " % of the reference)\n"
+  std::cout << "frictune merge: " << options.folder
+            << " (drift flagged at |z| >= " << options.drift.z_threshold
+            << " and |change| >= " << 100.0 * options.drift.relative_threshold
+            << " % of the reference)\n"
             << FormatFleetSummary(rows, options.list);
   if (!options.json_path.empty()) {
     WriteFileAtomically(options.json_path, FleetToJson(rows, options.drift).dump(2) + "\n");
@@ -44,20 +45,21 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
       "when |z| and |change| / |reference| both reach their thresholds, a joint when any\n"
       "of its parameters is.\n"
       "\nExample:\n  frictune merge results --json fleet.json --csv fleet.csv");
-  command->add_option("DIR", options->folder, "Folder written by frictune batch --out")
-      ->required();
+  command->add_option("DIR", options->folder, "Folder written by frictune batch --out")->required();
   command->add_option("--json", options->json_path, "Write the fleet table as JSON to FILE");
   command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE");
-  command->add_option("--drift-z", options->drift.z_threshold,
-                      "|z| at which a change is significant")
+  command
+      ->add_option("--drift-z", options->drift.z_threshold, "|z| at which a change is significant")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  command->add_option("--drift-relative", options->drift.relative_threshold,
-                      "|change| / |reference| at which a change matters (0.10 = 10 %)")
+  command
+      ->add_option("--drift-relative", options->drift.relative_threshold,
+                   "|change| / |reference| at which a change matters (0.10 = 10 %)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  command->add_option("--list", options->list,
-                      "Flagged and failed joints listed on the terminal, each (0 = all)")
+  command
+      ->add_option("--list", options->list,
+                   "Flagged and failed joints listed on the terminal, each (0 = all)")
       ->capture_default_str();
   command->callback([options, runner] { *runner = [options] { return RunMerge(*options); }; });
 }

@@ -6,7 +6,6 @@
 // is the figure; `commands_cpu_s` is the CPU time the commands themselves used.
 
 #include <benchmark/benchmark.h>
-
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -53,18 +52,16 @@ void MakeFleet() {
     const std::string id = "joint" + std::to_string(j);
     for (const char* year : {"before", "now"}) {
       const std::uint64_t seed = 2 * j + (year[0] == 'n');
-      std::ofstream(folder / "logs" / (id + "_" + year + ".csv"))
-          << FormatMeasurementsCsv(
-                 GenerateStribeckSweep(StribeckParameters::PaperTable2(), speeds, 0.02, seed),
-                 {});
+      std::ofstream(folder / "logs" / (id + "_" + year + ".csv")) << FormatMeasurementsCsv(
+          GenerateStribeckSweep(StribeckParameters::PaperTable2(), speeds, 0.02, seed), {});
     }
     before << id << ",logs/" << id << "_before.csv\n";
     now << id << ",logs/" << id << "_now.csv,references/" << id << ".json\n";
   }
   before.close();
   now.close();
-  Run("batch " + (folder / "before.csv").string() + " --out " +
-      (folder / "references").string() + " --method separable --quiet");
+  Run("batch " + (folder / "before.csv").string() + " --out " + (folder / "references").string() +
+      " --method separable --quiet");
 }
 
 // CPU seconds (user + system) of every finished child process so far.
@@ -103,11 +100,17 @@ void BM_FleetBatchAndMerge(benchmark::State& state, int jobs, bool resume) {
 }
 
 BENCHMARK_CAPTURE(BM_FleetBatchAndMerge, one_job, 1, false)
-    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_FleetBatchAndMerge, all_cores, 0, false)
-    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_FleetBatchAndMerge, all_cores_up_to_date, 0, true)
-    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace frictune

@@ -80,8 +80,9 @@ TEST_F(RunBatchTest, WritesOneRecordPerJointAndErrorRecordsForBadRows) {
   EXPECT_NE(Record(store_, "bad")["error"].get<std::string>().find("no fit"), std::string::npos);
   EXPECT_NE(Record(store_, "gone")["error"].get<std::string>().find("missing.csv: cannot open"),
             std::string::npos);
-  EXPECT_NE(Record(store_, "badref")["error"].get<std::string>().find("broken.json: not valid JSON"),
-            std::string::npos);
+  EXPECT_NE(
+      Record(store_, "badref")["error"].get<std::string>().find("broken.json: not valid JSON"),
+      std::string::npos);
   EXPECT_TRUE(Record(store_, "badref")["result"].is_null());
   EXPECT_NE(Record(store_, "short")["error"].get<std::string>().find("row has 2 cells"),
             std::string::npos);

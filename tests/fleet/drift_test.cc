@@ -63,19 +63,17 @@ TEST(ComputeDrift, NeverFlagsAParameterWithoutStandardErrors) {
 TEST(ComputeDrift, SkipsParametersMissingFromEitherFitOrNull) {
   nlohmann::json reference = Fit({{"a", {1.0, 0.1}}, {"b", {1.0, 0.1}}});
   reference["params"]["b"] = nullptr;
-  const auto current = EstimatesFromFitJson(Fit({{"a", {1.0, 0.1}}, {"b", {2.0, 0.1}},
-                                                 {"c", {3.0, 0.1}}}),
-                                            "now");
-  const auto drift =
-      ComputeDrift(current, EstimatesFromFitJson(reference, "ref"), DriftOptions{});
+  const auto current =
+      EstimatesFromFitJson(Fit({{"a", {1.0, 0.1}}, {"b", {2.0, 0.1}}, {"c", {3.0, 0.1}}}), "now");
+  const auto drift = ComputeDrift(current, EstimatesFromFitJson(reference, "ref"), DriftOptions{});
   EXPECT_EQ(drift.size(), 1u);
   EXPECT_EQ(drift.count("a"), 1u);
 }
 
 TEST(ComputeDrift, ARiseFromZeroIsAnInfiniteRelativeChange) {
-  const auto drift = ComputeDrift(EstimatesFromFitJson(Fit({{"sigma", {0.5, 0.01}}}), "now"),
-                                  EstimatesFromFitJson(Fit({{"sigma", {0.0, 0.01}}}), "ref"),
-                                  DriftOptions{});
+  const auto drift =
+      ComputeDrift(EstimatesFromFitJson(Fit({{"sigma", {0.5, 0.01}}}), "now"),
+                   EstimatesFromFitJson(Fit({{"sigma", {0.0, 0.01}}}), "ref"), DriftOptions{});
   EXPECT_EQ(drift.at("sigma").relative, std::numeric_limits<double>::infinity());
   EXPECT_TRUE(drift.at("sigma").flagged);
 }
@@ -86,8 +84,7 @@ TEST(EstimatesFromFitJson, ReadsABatchRecordThroughItsResultAndRoundTrips) {
   const ParameterEstimates estimates = EstimatesFromFitJson(record, "record.json");
   EXPECT_EQ(estimates.value.at("Fc_pos"), 7.0);
   EXPECT_EQ(estimates.standard_error.at("Fc_pos"), 0.02);
-  const ParameterEstimates back =
-      EstimatesFromFitJson(EstimatesToJson(estimates), "round trip");
+  const ParameterEstimates back = EstimatesFromFitJson(EstimatesToJson(estimates), "round trip");
   EXPECT_EQ(back.value, estimates.value);
   EXPECT_EQ(back.standard_error, estimates.standard_error);
 }
@@ -97,7 +94,8 @@ TEST(EstimatesFromFitJson, NamesTheSourceOfABadFit) {
     EstimatesFromFitJson(nlohmann::json{{"rms", 1.0}}, "old.json");
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
-    EXPECT_EQ(std::string(error.what()), "old.json: no 'params' object (expected an identify JSON)");
+    EXPECT_EQ(std::string(error.what()),
+              "old.json: no 'params' object (expected an identify JSON)");
   }
   EXPECT_THROW(EstimatesFromFitJson(nlohmann::json{{"params", {{"Fc_pos", "high"}}}}, "x"),
                std::invalid_argument);

@@ -1,8 +1,7 @@
 // End-to-end tests of frictune batch and merge on a synthetic fleet with a known drift.
 
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,9 +11,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "apps/run_frictune.h"
 #include "fleet/fleet_test_support.h"
@@ -93,8 +91,8 @@ class FleetCli : public ::testing::Test {
       WriteSweep(folder_->Path("before/" + id + ".csv"), JointParameters(j, false), 1000 + j);
       WriteSweep(folder_->Path("now/" + id + ".csv"), JointParameters(j, Drifted(j)), 5000 + j);
       before += id + ",before/" + id + ".csv\n";
-      now += id + ",now/" + id + ".csv,references/" + id + ".json,r" + std::to_string(j / 6) +
-             "," + std::to_string(j % 6 + 1) + "\n";
+      now += id + ",now/" + id + ".csv,references/" + id + ".json,r" + std::to_string(j / 6) + "," +
+             std::to_string(j % 6 + 1) + "\n";
     }
     WriteText(folder_->Path("before.csv"), before);
     WriteText(folder_->Path("now.csv"), now);
@@ -130,9 +128,9 @@ TEST_F(FleetCli, FourShardsAtOnceMergeToTheUnshardedTableAndFlagTheWornJoints) {
                               " --method separable --jobs 2 --quiet");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   for (const char* name : {"sharded", "whole"}) {
-    const auto merge = Frictune(std::string("merge ") + Path(name) + " --json " +
-                                Path(std::string(name) + ".json") + " --csv " +
-                                Path(std::string(name) + ".csv"));
+    const auto merge =
+        Frictune(std::string("merge ") + Path(name) + " --json " +
+                 Path(std::string(name) + ".json") + " --csv " + Path(std::string(name) + ".csv"));
     ASSERT_EQ(merge.exit_code, 0) << merge.output;
   }
   EXPECT_EQ(ReadText(Path("sharded.json")), ReadText(Path("whole.json")));
@@ -160,8 +158,7 @@ TEST_F(FleetCli, FourShardsAtOnceMergeToTheUnshardedTableAndFlagTheWornJoints) {
   }
   const int worn = kJoints / 5;
   std::cout << "fleet of " << kJoints << ": " << worn_flagged << " of " << worn
-            << " worn joints flagged, " << false_flags << " of " << kJoints - worn
-            << " others\n";
+            << " worn joints flagged, " << false_flags << " of " << kJoints - worn << " others\n";
   EXPECT_GE(worn_flagged, static_cast<int>(std::ceil(0.95 * worn)));
   EXPECT_LE(false_flags, static_cast<int>(0.05 * (kJoints - worn)));
   EXPECT_EQ(fleet["summary"]["flagged"], worn_flagged + false_flags);
@@ -189,9 +186,15 @@ pid_t Spawn(const std::vector<std::string>& arguments) {
 TEST_F(FleetCli, AKilledShardResumesWithoutRedoingItsJointsAndRedoesAChangedLog) {
   // A GA slow enough per joint that the shard can be killed halfway.
   const std::vector<std::string> run = {
-      "batch", Path("now.csv"), "--out", Path("killed"), "--shard", "1/5", "--jobs", "1",
-      "--method", "ga", "--population", "20", "--generations",
-      ::frictune::testing::kSanitized ? "20" : "300", "--threads", "1", "--quiet"};
+      "batch",         Path("now.csv"),
+      "--out",         Path("killed"),
+      "--shard",       "1/5",
+      "--jobs",        "1",
+      "--method",      "ga",
+      "--population",  "20",
+      "--generations", ::frictune::testing::kSanitized ? "20" : "300",
+      "--threads",     "1",
+      "--quiet"};
   const pid_t pid = Spawn(run);
   ASSERT_GT(pid, 0);
   std::filesystem::create_directories(Path("killed"));
@@ -216,8 +219,8 @@ TEST_F(FleetCli, AKilledShardResumesWithoutRedoingItsJointsAndRedoesAChangedLog)
   for (const auto& argument : run) arguments += argument + " ";
   const auto resumed = Frictune(arguments);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("40 joints: " + std::to_string(40 - done) + " computed (0 failed), " +
-                                std::to_string(done) + " up to date"),
+  EXPECT_NE(resumed.output.find("40 joints: " + std::to_string(40 - done) +
+                                " computed (0 failed), " + std::to_string(done) + " up to date"),
             std::string::npos)
       << resumed.output;
   EXPECT_EQ(CountRecords(Path("killed")), 40u);
@@ -230,8 +233,7 @@ TEST_F(FleetCli, AKilledShardResumesWithoutRedoingItsJointsAndRedoesAChangedLog)
   const std::string hash = nlohmann::json::parse(ReadText(changed))["input"]["data_hash"];
   WriteSweep(Path("now/" + JointId(1) + ".csv"), JointParameters(1, false), 9001);
   const auto again = Frictune(arguments);
-  EXPECT_NE(again.output.find("40 joints: 1 computed (0 failed), 39 up to date"),
-            std::string::npos)
+  EXPECT_NE(again.output.find("40 joints: 1 computed (0 failed), 39 up to date"), std::string::npos)
       << again.output;
   EXPECT_NE(nlohmann::json::parse(ReadText(changed))["input"]["data_hash"], hash);
   WriteSweep(Path("now/" + JointId(1) + ".csv"), JointParameters(1, false), 5001);
@@ -292,8 +294,8 @@ TEST(FleetCliUsage, BadShardsAreUsageErrorsNamingTheValue) {
   const auto outside = Frictune("batch m.csv --out o --shard 4/4");
   EXPECT_EQ(outside.exit_code, 2);
   EXPECT_NE(outside.output.find("--shard 4/4"), std::string::npos) << outside.output;
-  const auto no_slurm = Frictune(
-      "batch m.csv --out o --shard auto");  // the suite does not run inside a job array
+  const auto no_slurm =
+      Frictune("batch m.csv --out o --shard auto");  // the suite does not run inside a job array
   EXPECT_EQ(no_slurm.exit_code, 2);
   EXPECT_NE(no_slurm.output.find("SLURM_ARRAY_TASK_ID is not set"), std::string::npos)
       << no_slurm.output;

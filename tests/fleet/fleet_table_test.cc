@@ -83,7 +83,8 @@ TEST_F(FleetTableTest, CsvQuotesCellsWithCommasAndListsWhatMoved) {
   std::getline(lines, first);
   std::getline(lines, second);
   std::getline(lines, third);
-  EXPECT_EQ(header, "joint,flagged,error,rms,robot,Fc_pos,vs_pos,drift_Fc_pos_change,drift_Fc_pos_z,moved");
+  EXPECT_EQ(header,
+            "joint,flagged,error,rms,robot,Fc_pos,vs_pos,drift_Fc_pos_change,drift_Fc_pos_z,moved");
   EXPECT_EQ(first.substr(0, 17), "a-worn,true,,0.02");
   EXPECT_NE(first.find(",Fc_pos -50.0%"), std::string::npos);
   EXPECT_NE(second.find(",Fc_pos +25.0%"), std::string::npos);

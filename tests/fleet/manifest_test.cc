@@ -23,16 +23,16 @@ TEST(ParseManifest, ResolvesPathsAgainstTheFolderAndKeepsMetadataInColumnOrder) 
   EXPECT_EQ(first.data, "logs/a1.csv");
   EXPECT_EQ(first.data_path, "/site/logs/a1.csv");
   EXPECT_EQ(first.reference_path, "/site/refs/a1.json");
-  EXPECT_EQ(first.metadata, (std::vector<std::pair<std::string, std::string>>{
-                                {"robot", "r1"}, {"axis", "1"}}));
+  EXPECT_EQ(first.metadata,
+            (std::vector<std::pair<std::string, std::string>>{{"robot", "r1"}, {"axis", "1"}}));
   EXPECT_TRUE(first.error.empty());
   EXPECT_EQ(manifest.entries[1].data_path, "/abs/a2.csv");
   EXPECT_TRUE(manifest.entries[1].reference_path.empty());
 }
 
 TEST(ParseManifest, FoldsARepeatedIdIntoOneEntryWhoseErrorNamesEveryLine) {
-  const Manifest manifest = ParseManifest(
-      "joint,data\nA,a.csv\nB,b.csv\nA,c.csv\nA,d.csv\n", "m.csv", "");
+  const Manifest manifest =
+      ParseManifest("joint,data\nA,a.csv\nB,b.csv\nA,c.csv\nA,d.csv\n", "m.csv", "");
   ASSERT_EQ(manifest.entries.size(), 2u);
   EXPECT_EQ(manifest.entries[0].joint, "A");
   EXPECT_EQ(manifest.entries[0].error,

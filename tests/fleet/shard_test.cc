@@ -48,12 +48,13 @@ EnvironmentReader Environment(std::map<std::string, std::string> variables) {
 }
 
 TEST(ShardFromSlurm, MapsArrayTaskIdsOntoShardsFromTheirMinimum) {
-  const Shard from_max = ShardFromSlurm(Environment(
-      {{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_MIN", "4"}, {"SLURM_ARRAY_TASK_MAX", "7"}}));
+  const Shard from_max = ShardFromSlurm(Environment({{"SLURM_ARRAY_TASK_ID", "5"},
+                                                     {"SLURM_ARRAY_TASK_MIN", "4"},
+                                                     {"SLURM_ARRAY_TASK_MAX", "7"}}));
   EXPECT_EQ(from_max.index, 1);
   EXPECT_EQ(from_max.count, 4);
-  const Shard from_count = ShardFromSlurm(
-      Environment({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "3"}}));
+  const Shard from_count =
+      ShardFromSlurm(Environment({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "3"}}));
   EXPECT_EQ(from_count.index, 0);
   EXPECT_EQ(from_count.count, 3);
 }

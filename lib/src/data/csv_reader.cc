@@ -13,7 +13,9 @@ namespace {
 
 double ParseCell(const std::string& cell, const std::string& source, int line, int column,
                  const std::string& column_name) {
-  if (cell.empty()) ThrowDataError(source, line, column, "empty cell in column '" + column_name + "'");
+  if (cell.empty()) {
+    ThrowDataError(source, line, column, "empty cell in column '" + column_name + "'");
+  }
   double value = 0.0;
   switch (ParseNumber(cell, &value)) {
     case NumberParse::kOk:
@@ -52,18 +54,20 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
     if (header.empty()) {
       header_line = line_number;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c].empty()) ThrowDataError(source, line_number, c + 1, "empty column name in header");
+        if (cells[c].empty()) {
+          ThrowDataError(source, line_number, c + 1, "empty column name in header");
+        }
         double ignored = 0.0;
         if (ParseNumber(cells[c], &ignored) == NumberParse::kOk) {
-          ThrowDataError(source, line_number, c + 1,
-               "expected a header line naming the columns, found the number '" + cells[c] +
-                   "'");
+          ThrowDataError(
+              source, line_number, c + 1,
+              "expected a header line naming the columns, found the number '" + cells[c] + "'");
         }
         for (std::size_t earlier = 0; earlier < c; ++earlier) {
           if (cells[earlier] == cells[c]) {
             ThrowDataError(source, line_number, c + 1,
-                 "duplicate column '" + cells[c] + "' (also column " +
-                     std::to_string(earlier + 1) + ")");
+                           "duplicate column '" + cells[c] + "' (also column " +
+                               std::to_string(earlier + 1) + ")");
           }
         }
       }
@@ -73,8 +77,8 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
     }
     if (cells.size() != header.size()) {
       ThrowDataError(source, line_number, 0,
-           "row has " + std::to_string(cells.size()) + " cells, the header has " +
-               std::to_string(header.size()));
+                     "row has " + std::to_string(cells.size()) + " cells, the header has " +
+                         std::to_string(header.size()));
     }
     for (std::size_t c = 0; c < cells.size(); ++c) {
       columns[c].push_back(ParseCell(cells[c], source, line_number, c + 1, header[c]));
@@ -100,12 +104,12 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
   };
   if (speed_column < 0) {
     ThrowDataError(source, header_line, 0,
-         "missing required column 'speed' (the header has: " + header_list() + ")");
+                   "missing required column 'speed' (the header has: " + header_list() + ")");
   }
   if (torque_column < 0 && current_column < 0) {
     ThrowDataError(source, header_line, 0,
-         "missing required column: one of 'torque' or 'current' (the header has: " +
-             header_list() + ")");
+                   "missing required column: one of 'torque' or 'current' (the header has: " +
+                       header_list() + ")");
   }
   if (row_lines.empty()) ThrowDataError(source, header_line, 0, "header but no data rows");
   if (torque_column >= 0 && current_column >= 0 && warnings) {
@@ -122,8 +126,9 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
       continue;
     }
     data.speed.push_back(speed);
-    data.torque.push_back(torque_column >= 0 ? columns[torque_column][r]
-                                             : drive.TorquePerAmpere() * columns[current_column][r]);
+    data.torque.push_back(torque_column >= 0
+                              ? columns[torque_column][r]
+                              : drive.TorquePerAmpere() * columns[current_column][r]);
     data.line.push_back(row_lines[r]);
     for (std::size_t c = 0; c < header.size(); ++c) {
       if (static_cast<int>(c) == speed_column || static_cast<int>(c) == torque_column) continue;
@@ -133,7 +138,8 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
   if (!zero_speed_lines.empty() && warnings) {
     warnings->push_back(source + ": dropped " + std::to_string(zero_speed_lines.size()) +
                         " row(s) with zero speed, where friction is not defined by a steady "
-                        "speed (line " + ListLines(zero_speed_lines) + ")");
+                        "speed (line " +
+                        ListLines(zero_speed_lines) + ")");
   }
   if (data.size() == 0) ThrowDataError(source, 0, 0, "no rows with non-zero speed");
   return data;

@@ -58,8 +58,7 @@ std::string ReadTextFile(const std::string& path) {
   return text.str();
 }
 
-void ThrowDataError(const std::string& source, int line, int column,
-                    const std::string& message) {
+void ThrowDataError(const std::string& source, int line, int column, const std::string& message) {
   std::ostringstream text;
   text << source;
   if (line > 0) text << ':' << line;

@@ -79,14 +79,13 @@ std::map<std::string, ParameterDrift> ComputeDrift(const ParameterEstimates& cur
     d.value = value;
     d.change = value - d.reference;
     d.relative = d.reference != 0.0 ? d.change / std::abs(d.reference)
-                 : d.change == 0.0  ? 0.0
-                                    : std::copysign(std::numeric_limits<double>::infinity(),
-                                                    d.change);
-    const double se_now = current.standard_error.count(name) ? current.standard_error.at(name)
-                                                             : kMissing;
-    const double se_before = reference.standard_error.count(name)
-                                 ? reference.standard_error.at(name)
-                                 : kMissing;
+                 : d.change == 0.0
+                     ? 0.0
+                     : std::copysign(std::numeric_limits<double>::infinity(), d.change);
+    const double se_now =
+        current.standard_error.count(name) ? current.standard_error.at(name) : kMissing;
+    const double se_before =
+        reference.standard_error.count(name) ? reference.standard_error.at(name) : kMissing;
     const double combined = std::hypot(se_now, se_before);
     d.z = std::isfinite(combined) && combined > 0.0 ? d.change / combined : kMissing;
     d.flagged = std::isfinite(d.z) && std::abs(d.z) >= options.z_threshold &&

@@ -36,7 +36,8 @@ FleetRow RowFromRecord(const nlohmann::json& record, const std::string& path,
   row.command = record.value("command", "");
   if (record.contains("metadata") && record.at("metadata").is_object()) {
     for (const auto& [column, value] : record.at("metadata").items()) {
-      row.metadata.emplace_back(column, value.is_string() ? value.get<std::string>() : value.dump());
+      row.metadata.emplace_back(column,
+                                value.is_string() ? value.get<std::string>() : value.dump());
     }
   }
   if (record.contains("error") && record.at("error").is_string()) {
@@ -143,9 +144,8 @@ nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions
     for (const auto& [name, value] : row.params) params[name] = value;
     nlohmann::json moved = nlohmann::json::object();
     for (const auto& [name, d] : row.drift) {
-      moved[name] = {{"change", d.change},       {"relative", Number(d.relative)},
-                     {"z", Number(d.z)},         {"flagged", d.flagged},
-                     {"reference", d.reference}, {"value", d.value}};
+      moved[name] = {{"change", d.change},   {"relative", Number(d.relative)}, {"z", Number(d.z)},
+                     {"flagged", d.flagged}, {"reference", d.reference},       {"value", d.value}};
     }
     nlohmann::json metadata = nlohmann::json::object();
     for (const auto& [column, value] : row.metadata) metadata[column] = value;
@@ -160,8 +160,8 @@ nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions
         {"metadata", metadata},
     };
     if (row.missing_effect) {
-      joint["missing_effect"] =
-          row.missing_effect->empty() ? nlohmann::json(nullptr) : nlohmann::json(*row.missing_effect);
+      joint["missing_effect"] = row.missing_effect->empty() ? nlohmann::json(nullptr)
+                                                            : nlohmann::json(*row.missing_effect);
     }
     joints.push_back(joint);
     failed += row.error ? 1 : 0;
@@ -194,8 +194,8 @@ std::string FormatFleetCsv(const std::vector<FleetRow>& rows) {
     for (const auto& [name, d] : row.drift) names.push_back(name);
     return names;
   });
-  const bool diagnosed = std::any_of(rows.begin(), rows.end(),
-                                     [](const FleetRow& row) { return row.missing_effect.has_value(); });
+  const bool diagnosed = std::any_of(
+      rows.begin(), rows.end(), [](const FleetRow& row) { return row.missing_effect.has_value(); });
   std::ostringstream csv;
   csv << "joint,flagged,error,rms";
   if (diagnosed) csv << ",missing_effect";

@@ -20,8 +20,7 @@ IdentifyInput PrepareIdentifyInput(const std::string& text, const std::string& s
 
 JointAnalysis IdentifyAnalysis(const IdentificationPipeline& pipeline, const Drive& drive,
                                const std::vector<std::string>& bound_assignments) {
-  return [&pipeline, drive, bound_assignments](const std::string& text,
-                                               const std::string& source) {
+  return [&pipeline, drive, bound_assignments](const std::string& text, const std::string& source) {
     const IdentifyInput input = PrepareIdentifyInput(text, source, drive, bound_assignments);
     Fit fit = pipeline.Identify(input.data, input.bounds);
     fit.notes.insert(fit.notes.end(), input.warnings.begin(), input.warnings.end());

@@ -57,7 +57,8 @@ Manifest ParseManifest(const std::string& text, const std::string& source,
   }
   if (joint_column < 0 || data_column < 0) {
     ThrowDataError(source, header.line, 0,
-                   std::string("missing required column '") + (joint_column < 0 ? "joint" : "data") +
+                   std::string("missing required column '") +
+                       (joint_column < 0 ? "joint" : "data") +
                        "' (a manifest has joint,data and optionally reference and metadata)");
   }
 
@@ -111,9 +112,8 @@ Manifest ParseManifest(const std::string& text, const std::string& source,
     for (std::size_t i = 0; i < at.size(); ++i) {
       list += (i == 0 ? "" : i + 1 == at.size() ? " and " : ", ") + std::to_string(at[i]);
     }
-    manifest.entries[index_of[joint]].error = source + ": joint id '" + joint +
-                                              "' is on lines " + list +
-                                              "; each joint needs its own id";
+    manifest.entries[index_of[joint]].error =
+        source + ": joint id '" + joint + "' is on lines " + list + "; each joint needs its own id";
   }
   return manifest;
 }

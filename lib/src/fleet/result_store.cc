@@ -19,8 +19,8 @@ nlohmann::json JointInput::ToJson() const {
 }
 
 bool JointInput::operator==(const JointInput& other) const {
-  return command == other.command && options == other.options &&
-         data_hash == other.data_hash && reference_hash == other.reference_hash;
+  return command == other.command && options == other.options && data_hash == other.data_hash &&
+         reference_hash == other.reference_hash;
 }
 
 ResultStore::ResultStore(std::string folder) : folder_(std::move(folder)) {

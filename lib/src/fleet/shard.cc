@@ -7,8 +7,7 @@ namespace frictune {
 namespace {
 
 // A whole number of `text` in [minimum, maximum], or nullopt.
-std::optional<long long> ParseWhole(const std::string& text, long long minimum,
-                                    long long maximum) {
+std::optional<long long> ParseWhole(const std::string& text, long long minimum, long long maximum) {
   if (text.empty() || text.size() > 18) return std::nullopt;
   long long value = 0;
   for (const char c : text) {
@@ -33,9 +32,7 @@ long long SlurmNumber(const EnvironmentReader& getenv, const std::string& name) 
 
 }  // namespace
 
-std::string Shard::ToString() const {
-  return std::to_string(index) + "/" + std::to_string(count);
-}
+std::string Shard::ToString() const { return std::to_string(index) + "/" + std::to_string(count); }
 
 Shard ParseShard(const std::string& text) {
   const auto slash = text.find('/');
@@ -66,7 +63,8 @@ Shard ShardFromSlurm(const EnvironmentReader& getenv) {
       SlurmNumber(getenv, "SLURM_ARRAY_TASK_MAX") - minimum + 1 != count) {
     throw std::invalid_argument(
         "the job array has " + std::to_string(count) + " tasks over IDs " +
-        std::to_string(minimum) + "-" + std::to_string(SlurmNumber(getenv, "SLURM_ARRAY_TASK_MAX")) +
+        std::to_string(minimum) + "-" +
+        std::to_string(SlurmNumber(getenv, "SLURM_ARRAY_TASK_MAX")) +
         ": --shard auto needs consecutive IDs (--array=MIN-MAX without a step or list)");
   }
   if (count < 1 || count > 1000000 || id < minimum || id - minimum >= count) {

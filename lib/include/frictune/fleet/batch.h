@@ -2,9 +2,8 @@
 
 #include <cstddef>
 #include <functional>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "frictune/fleet/manifest.h"
 #include "frictune/fleet/result_store.h"
@@ -29,7 +28,7 @@ struct BatchProgress {
 
 struct BatchOptions {
   std::string command = "identify";  // recorded in each JointInput
-  std::string options;  // the command's options as canonical text, recorded likewise
+  std::string options;               // the command's options as canonical text, recorded likewise
   Shard shard;
   int jobs = 0;  // joints analysed at once; 0 = every core
   // Called after each joint, from one thread at a time; may be empty.

@@ -1,9 +1,8 @@
 #pragma once
 
 #include <map>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace frictune {
 
@@ -44,7 +43,7 @@ struct ParameterDrift {
   // change / sqrt(se_value^2 + se_reference^2): the change in units of its standard error
   // when the two fits' errors are independent. NaN when either standard error is missing.
   double z = 0.0;
-  bool flagged = false;   // |z| >= z_threshold and |relative| >= relative_threshold
+  bool flagged = false;  // |z| >= z_threshold and |relative| >= relative_threshold
 };
 
 // Drift of every parameter that both fits have a value for, by name. A parameter

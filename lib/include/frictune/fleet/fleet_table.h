@@ -1,12 +1,11 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "frictune/fleet/drift.h"
 
@@ -17,7 +16,7 @@ struct FleetRow {
   std::string joint;
   std::string command;
   std::vector<std::pair<std::string, std::string>> metadata;
-  std::optional<double> rms;                 // [N*m]; none for an error record
+  std::optional<double> rms;                                   // [N*m]; none for an error record
   std::vector<std::pair<std::string, nlohmann::json>> params;  // name -> value or null
   std::optional<std::string> error;
   // Diagnose results only: the effect the diagnosis found missing, "" when none.

@@ -8,10 +8,10 @@ namespace frictune {
 
 // One joint of a fleet manifest.
 struct ManifestEntry {
-  std::string joint;      // the id; names the result file DIR/<joint>.json
-  int line = 0;           // line of the manifest that defines it (1-based)
-  std::string data;       // the `data` cell as written
-  std::string data_path;  // the log, resolved against the manifest's folder
+  std::string joint;           // the id; names the result file DIR/<joint>.json
+  int line = 0;                // line of the manifest that defines it (1-based)
+  std::string data;            // the `data` cell as written
+  std::string data_path;       // the log, resolved against the manifest's folder
   std::string reference_path;  // a reference fit, resolved; empty when none is given
   // The other columns (robot, axis, date, ...), in the manifest's column order.
   std::vector<std::pair<std::string, std::string>> metadata;
