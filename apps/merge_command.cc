@@ -4,6 +4,7 @@
 
 #include "command.h"
 #include "frictune/fleet/fleet_table.h"
+#include "frictune/fleet/manifest.h"
 #include "frictune/report/output_file.h"
 
 namespace frictune::cli {
@@ -13,12 +14,16 @@ struct MergeOptions {
   std::string folder;
   std::string json_path;
   std::string csv_path;
+  std::string manifest_path;
   DriftOptions drift;
   std::size_t list = 20;
 };
 
 int RunMerge(const MergeOptions& options) {
-  const std::vector<FleetRow> rows = ReadFleet(options.folder, options.drift);
+  std::vector<FleetRow> rows = ReadFleet(options.folder, options.drift);
+  if (!options.manifest_path.empty()) {
+    rows = MatchManifest(rows, ReadManifest(options.manifest_path));
+  }
   std::cout << "frictune merge: " << options.folder
             << " (drift flagged at |z| >= " << options.drift.z_threshold
             << " and |change| >= " << 100.0 * options.drift.relative_threshold
@@ -44,10 +49,13 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
       "sqrt(se^2 + se_ref^2) from the two fits' standard errors; a parameter is flagged\n"
       "when |z| and |change| / |reference| both reach their thresholds, a joint when any\n"
       "of its parameters is.\n"
-      "\nExample:\n  frictune merge results --json fleet.json --csv fleet.csv");
+      "\nExample:\n  frictune merge results --manifest fleet.csv --json fleet.json --csv fleet.csv");
   command->add_option("DIR", options->folder, "Folder written by frictune batch --out")->required();
   command->add_option("--json", options->json_path, "Write the fleet table as JSON to FILE");
   command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE");
+  command->add_option("--manifest", options->manifest_path,
+                      "One row per joint of this manifest: a joint without a result is a\n"
+                      "failed row, a result of a joint not in it is left out");
   command
       ->add_option("--drift-z", options->drift.z_threshold, "|z| at which a change is significant")
       ->check(CLI::NonNegativeNumber)

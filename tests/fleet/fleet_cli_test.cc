@@ -210,6 +210,19 @@ TEST_F(FleetCli, AKilledShardResumesWithoutRedoingItsJointsAndRedoesAChangedLog)
   const std::size_t done = CountRecords(Path("killed"));
   ASSERT_GE(done, 8u);
   ASSERT_LT(done, 40u);
+  // Merged against the manifest, every joint without a record yet is a failed row.
+  const auto partial = Frictune("merge " + Path("killed") + " --manifest " + Path("now.csv") +
+                                " --json " + Path("partial.json"));
+  ASSERT_EQ(partial.exit_code, 0) << partial.output;
+  const nlohmann::json table = nlohmann::json::parse(ReadText(Path("partial.json")));
+  ASSERT_EQ(table["joints"].size(), static_cast<std::size_t>(kJoints));
+  std::size_t pending = 0;
+  for (const auto& joint : table["joints"]) {
+    pending += joint["error"].is_string() &&
+               joint["error"].get<std::string>().find("no result yet") != std::string::npos;
+  }
+  EXPECT_EQ(pending, kJoints - done);
+
   std::map<std::string, std::filesystem::file_time_type> written;
   for (const auto& item : std::filesystem::directory_iterator(Path("killed"))) {
     if (item.path().extension() == ".json") written[item.path().string()] = item.last_write_time();

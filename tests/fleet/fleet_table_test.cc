@@ -108,6 +108,19 @@ TEST_F(FleetTableTest, RejectsAJsonFileThatIsNotARecord) {
   EXPECT_THROW(ReadFleet(folder_.Path(), DriftOptions{}), std::invalid_argument);
 }
 
+TEST_F(FleetTableTest, AManifestKeepsItsJointsAndNamesTheOnesWithoutAResult) {
+  const Manifest manifest = ParseManifest(
+      "joint,data,robot\nb-worn,b.csv,b\nc-steady,c.csv,c\ne-late,e.csv,e\n", "m.csv", "");
+  const auto rows = MatchManifest(ReadFleet(folder_.Path(), DriftOptions{}), manifest);
+  std::vector<std::string> order;
+  for (const auto& row : rows) order.push_back(row.joint);
+  EXPECT_EQ(order, (std::vector<std::string>{"b-worn", "e-late", "c-steady"}));
+  EXPECT_TRUE(rows[0].flagged);
+  EXPECT_EQ(rows[1].error.value(),
+            "m.csv:4: no result yet (its shard has not run, or stopped before this joint)");
+  EXPECT_EQ(rows[1].metadata, (std::vector<std::pair<std::string, std::string>>{{"robot", "e"}}));
+}
+
 TEST(ReadFleet, IgnoresTheTemporaryFileOfAKilledWrite) {
   ScratchFolder folder("fleet_table_tmp");
   WriteText(folder.Path("j.json.tmp.123"), "{\"kind\": \"frictune-fl");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,6 +67,12 @@ FleetRow RowFromRecord(const nlohmann::json& record, const std::string& path,
 }
 
 int Group(const FleetRow& row) { return row.flagged ? 0 : row.error ? 1 : 2; }
+
+void SortRows(std::vector<FleetRow>* rows) {
+  std::sort(rows->begin(), rows->end(), [](const FleetRow& a, const FleetRow& b) {
+    return Group(a) != Group(b) ? Group(a) < Group(b) : a.joint < b.joint;
+  });
+}
 
 std::string CsvCell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
@@ -128,10 +135,29 @@ std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& d
     }
     rows.push_back(RowFromRecord(record, path.string(), drift));
   }
-  std::sort(rows.begin(), rows.end(), [](const FleetRow& a, const FleetRow& b) {
-    return Group(a) != Group(b) ? Group(a) < Group(b) : a.joint < b.joint;
-  });
+  SortRows(&rows);
   return rows;
+}
+
+std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Manifest& manifest) {
+  std::map<std::string, const FleetRow*> by_joint;
+  for (const auto& row : rows) by_joint[row.joint] = &row;
+  std::vector<FleetRow> matched;
+  for (const auto& entry : manifest.entries) {
+    const auto found = by_joint.find(entry.joint);
+    if (found != by_joint.end()) {
+      matched.push_back(*found->second);
+      continue;
+    }
+    FleetRow missing;
+    missing.joint = entry.joint;
+    missing.metadata = entry.metadata;
+    missing.error = manifest.source + ":" + std::to_string(entry.line) +
+                    ": no result yet (its shard has not run, or stopped before this joint)";
+    matched.push_back(missing);
+  }
+  SortRows(&matched);
+  return matched;
 }
 
 nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions& drift) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "frictune/fleet/drift.h"
+#include "frictune/fleet/manifest.h"
 
 namespace frictune {
 
@@ -31,6 +32,11 @@ struct FleetRow {
 // the records, never on how the batch was sharded. Throws std::invalid_argument naming a
 // file that is not valid JSON, and a JSON file that is not a record.
 std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& drift);
+
+// The rows of `manifest`'s joints only, one per joint, in ReadFleet's order: a joint
+// without a record gets a failed row saying that it has no result yet (its shard has not
+// run, or stopped before it), and records of joints not in the manifest are left out.
+std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Manifest& manifest);
 
 // The merge JSON of the contract: {"joints": [...], "summary": {...}, "drift_options"}.
 // Each joint has joint, rms, params, error, flagged, drift (name -> change, relative, z,
