@@ -49,7 +49,8 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
       "sqrt(se^2 + se_ref^2) from the two fits' standard errors; a parameter is flagged\n"
       "when |z| and |change| / |reference| both reach their thresholds, a joint when any\n"
       "of its parameters is.\n"
-      "\nExample:\n  frictune merge results --manifest fleet.csv --json fleet.json --csv fleet.csv");
+      "\nExample:\n"
+      "  frictune merge results --manifest fleet.csv --json fleet.json --csv fleet.csv");
   command->add_option("DIR", options->folder, "Folder written by frictune batch --out")->required();
   command->add_option("--json", options->json_path, "Write the fleet table as JSON to FILE");
   command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE");
