@@ -6,6 +6,8 @@
 #include <map>
 
 #include "frictune/data/csv_reader.h"
+#include "frictune/data/csv_text.h"
+#include "frictune/identify/bounds.h"
 
 namespace frictune::cli {
 namespace {
@@ -54,8 +56,15 @@ std::string JoinQuoted(const std::vector<std::string>& methods) {
 }  // namespace
 
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
-  PipelineOptions& p = settings->pipeline;
   command.add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
+  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
+  AddReportOption(command, &settings->report_path);
+  command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
+  AddFitOptions(command, settings);
+}
+
+void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
+  PipelineOptions& p = settings->pipeline;
   const std::string ga = kGa.group;
   // Defined before every other GA setting: CLI11 applies options in the order they are
   // defined, so any of them given beside --preset overrides it.
@@ -98,9 +107,6 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   command.add_flag("--flip-sign", settings->csv.flip_sign,
                    "Negate the torque (or current) column: for drives that record the\n"
                    "opposite sign convention (negative torque at positive speed)");
-  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
-  AddReportOption(command, &settings->report_path);
-  command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
 
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")
       ->check(CLI::Range(2, 1000000))
@@ -271,42 +277,16 @@ bool MethodsUseSeed(const std::vector<std::string>& methods) {
 }
 
 LoadedProblem LoadProblem(const IdentifierSettings& settings) {
-  LoadedProblem problem;
-  problem.data =
-      ReadMeasurementsCsv(settings.data_path, settings.drive, &problem.warnings, settings.csv);
-  CheckIdentifiable(problem.data, &problem.warnings);
-  if (!settings.effects.empty()) problem.model = FrictionModel(ParseEffectList(settings.effects));
-  PrepareModelData(problem.data, problem.model);  // a missing column is an error here
-  problem.scale = ScaleOf(problem.data);
-  problem.model.AdaptTo(problem.scale);
-  const ParameterLayout layout = problem.model.Layout(problem.scale);
-  for (const ParameterSpec& spec : layout.specs()) {
-    const std::string& signal = spec.needs_variation_of;
-    const auto found = problem.data.signals.find(signal);
-    if (signal.empty() || found == problem.data.signals.end()) continue;
-    const auto [low, high] = std::minmax_element(found->second.begin(), found->second.end());
-    if (*low == *high) {
-      problem.warnings.push_back(problem.data.source + ": the data hold one " + signal + " (" +
-                                 std::to_string(*low) + "), so " + spec.name +
-                                 " cannot be determined; it is flagged in the fit");
-    }
-  }
+  LoadedProblem problem = PrepareIdentifyInput(
+      ReadTextFile(settings.data_path), settings.data_path, settings.drive, settings.csv,
+      settings.effects.empty() ? std::vector<Effect>{} : ParseEffectList(settings.effects));
   PrintWarnings(problem.warnings);
-  // Each --bound sets both ends of one parameter, so the box is checked after each.
   const ParameterLayout layout = problem.model.Layout(problem.scale);
-  problem.bounds = layout.DefaultBounds();
-  layout.Validate(problem.bounds);
-  for (const auto& assignment : settings.bounds) {
-    try {
-      layout.ApplyBound(assignment, &problem.bounds);
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(std::string("--bound: ") + error.what());
-    }
-    try {
-      layout.Validate(problem.bounds);
-    } catch (const std::invalid_argument& error) {
-      throw UsageError("--bound '" + assignment + "': " + error.what());
-    }
+  try {
+    ApplyBoundAssignments(layout, settings.bounds, &problem.bounds);
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    throw UsageError(what.rfind("'", 0) == 0 ? "--bound " + what : "--bound: " + what);
   }
   return problem;
 }

@@ -9,6 +9,7 @@
 #include "frictune/data/drive.h"
 #include "frictune/data/measurements.h"
 #include "command.h"
+#include "frictune/identify/identify_input.h"
 #include "frictune/identify/pipeline.h"
 
 namespace frictune::cli {
@@ -27,8 +28,11 @@ struct IdentifierSettings {
   bool quiet = false;
 };
 
-// Adds DATA.csv, --add, --bound, the drive, --flip-sign, --seed, --json, --report, --quiet
-// and the GA, Ceres and NLopt options.
+// Adds what decides the fit of one log: --add, --bound, the drive, --flip-sign, --seed,
+// --preset and the GA, Ceres and NLopt options.
+void AddFitOptions(CLI::App& command, IdentifierSettings* settings);
+
+// Adds DATA.csv, --json, --report, --quiet and the fit options.
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // After parsing, for the methods chosen: a GA too small for its islands is a usage error
@@ -54,13 +58,7 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
 // from the defaults and --bound, and warns about effects the data cannot determine (a
 // temperature effect on data at one temperature). Throws DataError for the data,
 // UsageError naming a bad --add or --bound.
-struct LoadedProblem {
-  Measurements data;
-  FrictionModel model;
-  DataScale scale;
-  ParameterBounds bounds;
-  std::vector<std::string> warnings;
-};
+using LoadedProblem = IdentifyInput;
 LoadedProblem LoadProblem(const IdentifierSettings& settings);
 
 }  // namespace frictune::cli

@@ -25,3 +25,8 @@ else()
 endif()
 frictune_add_benchmark(effects_benchmark effects_benchmark.cc)
 frictune_add_benchmark(diagnose_benchmark diagnose_benchmark.cc)
+
+# The fleet end to end through the frictune command.
+frictune_add_benchmark(fleet_benchmark fleet_benchmark.cc)
+target_compile_definitions(fleet_benchmark PRIVATE FRICTUNE_CLI="$<TARGET_FILE:frictune_cli>")
+add_dependencies(fleet_benchmark frictune_cli)

@@ -1,5 +1,7 @@
 #include "frictune/data/csv_reader.h"
 
+#include "frictune/data/csv_text.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -40,12 +42,7 @@ std::string_view Trim(std::string_view text) {
 
 [[noreturn]] void Fail(const std::string& source, int line, std::size_t column,
                        const std::string& message) {
-  std::ostringstream text;
-  text << source;
-  if (line > 0) text << ':' << line;
-  if (column > 0) text << ':' << column;
-  text << ": " << message;
-  throw DataError(text.str());
+  ThrowDataError(source, line, static_cast<int>(column), message);
 }
 
 // One line's cells, trimmed, with RFC 4180 quotes removed: a cell that starts with '"'
@@ -358,18 +355,7 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
 Measurements ReadMeasurementsCsv(const std::string& path, const Drive& drive,
                                  std::vector<std::string>* warnings,
                                  const CsvReadOptions& options) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) Fail(path, 0, 0, std::string("cannot open file (") + std::strerror(errno) + ")");
-  std::string text;
-  file.seekg(0, std::ios::end);
-  const std::streamoff size = file.tellg();
-  if (size > 0) {
-    text.resize(static_cast<std::size_t>(size));
-    file.seekg(0);
-    file.read(text.data(), size);
-  }
-  if (file.bad()) Fail(path, 0, 0, "read error");
-  return ParseMeasurementsCsv(text, path, drive, warnings, options);
+  return ParseMeasurementsCsv(ReadTextFile(path), path, drive, warnings, options);
 }
 
 std::string FormatMeasurementsCsv(const Measurements& data,

@@ -16,4 +16,11 @@ namespace frictune {
 ParameterBounds DefaultBounds(const FrictionModel& model, const DataScale& scale,
                               const std::vector<std::string>& assignments = {});
 
+// Applies "NAME=LOWER:UPPER" assignments to `bounds` in order, checking the box after
+// each, since each sets both ends of one parameter. Throws std::invalid_argument: for an
+// assignment that does not parse (an unknown name, a bad number), the layout's message;
+// for a box it leaves invalid, "'ASSIGNMENT': " and the reason.
+void ApplyBoundAssignments(const ParameterLayout& layout,
+                           const std::vector<std::string>& assignments, ParameterBounds* bounds);
+
 }  // namespace frictune
