@@ -10,6 +10,7 @@
 #include "frictune/data/csv_reader.h"
 #include "frictune/diagnose/diagnosis.h"
 #include "frictune/diagnose/diagnosis_json.h"
+#include "frictune/report/curves_json.h"
 #include "frictune/report/output_file.h"
 
 namespace frictune::cli {
@@ -21,6 +22,7 @@ struct DiagnoseSettings {
   std::string model = "base";
   bool automatic = false;
   std::string json_path;
+  std::string report_path;
   bool quiet = false;
   DiagnoseOptions options;
 };
@@ -125,7 +127,7 @@ int RunDiagnose(const DiagnoseSettings& settings) {
   std::cout << "frictune diagnose: " << data.source << " (" << data.size() << " rows: " << data.CountPositive()
             << " positive, " << data.CountNegative() << " negative speeds)\n";
   Progress progress(!settings.quiet);
-  nlohmann::json json;
+  nlohmann::json json, report;
   if (settings.automatic) {
     int index = 0;
     progress.Update("diagnose step 1: " + model.Description());
@@ -142,6 +144,10 @@ int RunDiagnose(const DiagnoseSettings& settings) {
               << Num(steps.back().rms_after) << " N*m"
               << (steps.back().remaining_structure ? "; structure remains" : "; no structure remains") << '\n';
     json = DiagnosisStepsToJson(steps);
+    // The report shows the first step: where the model first fails and what was found.
+    nlohmann::json first = DiagnosisToJson(steps.front());
+    AddDiagnosisCurves(steps.front(), data, &first);
+    report = first;
   } else {
     progress.Update("diagnose: fitting " + model.Description() + " and every candidate");
     const Diagnosis d = Diagnose(data, model, settings.options);
@@ -149,11 +155,12 @@ int RunDiagnose(const DiagnoseSettings& settings) {
     std::cout << '\n';
     PrintDiagnosis(d);
     json = DiagnosisToJson(d);
+    AddDiagnosisCurves(d, data, &json);
+    report = json;
   }
-  if (!settings.json_path.empty()) {
-    json["seed"] = settings.options.structure.seed;
-    WriteFileAtomically(settings.json_path, json.dump(2) + "\n");
-  }
+  json["seed"] = settings.options.structure.seed;
+  WriteResult("diagnose", data.source, json, settings.json_path, "");
+  if (!settings.report_path.empty()) WriteResult("diagnose", data.source, report, "", settings.report_path);
   return 0;
 }
 
@@ -196,6 +203,7 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner) {
       ->capture_default_str();
   AddDriveOptions(*command, &settings->drive);
   command->add_option("--json", settings->json_path, "Also write the diagnosis as JSON to FILE");
+  AddReportOption(*command, &settings->report_path);
   command->add_flag("--quiet", settings->quiet, "No progress line on stderr");
   command->callback([settings, runner] { *runner = [settings] { return RunDiagnose(*settings); }; });
 }

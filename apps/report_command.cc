@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "command.h"
-#include "frictune/report/fit_json.h"
+#include "frictune/friction/model_json.h"
 #include "frictune/report/html_report.h"
 #include "frictune/report/output_file.h"
 

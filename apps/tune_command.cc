@@ -3,13 +3,15 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "command.h"
-#include "frictune/report/fit_json.h"
+#include "frictune/friction/model_json.h"
 #include "frictune/report/output_file.h"
 #include "frictune/sim/config.h"
 #include "frictune/sim/simulation.h"
+#include "frictune/sim/trajectory.h"
 #include "frictune/tune/objective.h"
 #include "frictune/tune/scenario.h"
 #include "frictune/tune/tuner.h"
@@ -28,6 +30,7 @@ struct TuneOptions {
   double duration = 4.0;
   TunerOptions tuner;
   std::string json_path;
+  std::string report_path;
   std::string output_path;
 };
 
@@ -136,6 +139,29 @@ nlohmann::json ResultJson(const TuneOptions& options, const Setup& setup, const 
           {"scenarios", scenarios}};
 }
 
+// What the tune report draws beside the result: the starting gains as "gains_before",
+// and each scenario's response before and after ("trajectory" in the simulate JSON's
+// column format), simulated again with the gains written into the scenario. A run that
+// fails (the starting gains may diverge) has no trajectory.
+void AddResponses(const Setup& setup, const TuneResult& r, nlohmann::json* json) {
+  (*json)["gains_before"] = GainsJson(setup.variables, r.start);
+  const std::vector<TuneScenario>& list = setup.objective->scenarios();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    for (const auto& [side, values, outcome] :
+         {std::tuple{"before", &r.start, &r.before.scenarios[i]},
+          std::tuple{"after", &r.tuned, &r.after.scenarios[i]}}) {
+      (*json)["scenarios"][i][side]["metrics"] = MetricsToJson(outcome->metrics);
+      SimulationConfig config = list[i].config;
+      WriteVariables(setup.variables, *values, &config);
+      try {
+        (*json)["scenarios"][i][side]["trajectory"] = TrajectoryToJson(Simulate(config).trajectory);
+      } catch (const std::exception&) {
+        (*json)["scenarios"][i][side]["trajectory"] = nullptr;
+      }
+    }
+  }
+}
+
 std::string Cell(const ScenarioOutcome& o) {
   if (o.failed) return "failed (" + o.failure + ")";
   const Metrics& m = o.metrics;
@@ -190,9 +216,10 @@ int RunTune(TuneOptions options) {
                       "); a scenario of the tune is this with its \"set\" list applied";
     WriteFileAtomically(options.output_path, config.dump(2) + "\n");
   }
-  if (!options.json_path.empty()) {
-    WriteFileAtomically(options.json_path, ResultJson(options, setup, result).dump(2) + "\n");
-  }
+  nlohmann::json json = ResultJson(options, setup, result);
+  if (!options.report_path.empty()) AddResponses(setup, result, &json);
+  WriteResult("tune", options.scenarios_path.empty() ? "default scenarios" : options.scenarios_path,
+              json, options.json_path, options.report_path);
   PrintResult(setup, result);
   for (const std::string& unmet : result.unmet) {
     std::cerr << "error: requirement cannot be met: " << unmet << '\n';
@@ -254,6 +281,7 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
                       "Duration of each default scenario [s]")
       ->capture_default_str();
   command->add_option("--json", options->json_path, "Write gains, objectives and metrics as JSON");
+  AddReportOption(*command, &options->report_path);
   command->add_option("-o,--output", options->output_path,
                       "Write the tuned configuration for 'frictune simulate --config'");
   command->callback([options, runner] {

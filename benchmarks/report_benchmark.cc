@@ -3,7 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "frictune/data/synthetic.h"
+#include "frictune/data/speed_sweep.h"
+#include "frictune/friction/synthetic.h"
 #include "frictune/report/curves_json.h"
 #include "frictune/report/fit_json.h"
 #include "frictune/report/html_report.h"
@@ -16,13 +17,15 @@ namespace {
 // A sweep of `rows` samples (half each direction) and the identify report of the true model.
 void BM_IdentifyReport(benchmark::State& state) {
   const int rows = static_cast<int>(state.range(0));
-  const Measurements data =
-      GenerateStribeckSweep(StribeckParameters::PaperTable2(),
-                            ParseSpeedSweep("log:0.02:5:" + std::to_string(rows / 2)), 0.02, 1);
+  SyntheticMotion motion;
+  motion.speeds = ParseSpeedSweep("log:0.02:5:" + std::to_string(rows / 2));
+  const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, 0.02, 1);
   Fit fit;
   fit.method = "separable";
-  fit.params = StribeckParameters::PaperTable2();
-  fit.identified.fill(true);
+  fit.layout = fit.model.Layout(DataScale{});
+  fit.params = PaperTable2Model().params;
+  fit.identified.assign(fit.params.size(), true);
+  fit.bounds = fit.layout.DefaultBounds();
   std::size_t bytes = 0;
   for (auto _ : state) {
     nlohmann::json json = FitToJson(fit);

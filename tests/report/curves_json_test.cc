@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "frictune/data/synthetic.h"
+#include "test_support.h"
 
 namespace frictune {
 namespace {
 
-// The positive branch written out from eq. (25), independently of StribeckTorque.
+// The positive branch written out from eq. (25), independently of FrictionModel::Torque.
 double PositiveBranch(const StribeckParameters& p, double v) {
   return p[0] + (p[1] - p[0]) * std::exp(-(v / p[2]) * (v / p[2])) + p[3] * v;
 }
@@ -17,14 +17,16 @@ double PositiveBranch(const StribeckParameters& p, double v) {
 Fit FitWith(const StribeckParameters& params) {
   Fit fit;
   fit.method = "ga";
-  fit.params = params;
+  fit.layout = fit.model.Layout(DataScale{});
+  fit.params.assign(params.values.begin(), params.values.end());
+  fit.identified.assign(fit.params.size(), true);
   fit.cost_history = {3.0, 2.0, 1.0};
   return fit;
 }
 
 TEST(CurvesJson, ResidualsOfTheTrueModelOnNoiseFreeDataAreZero) {
   const StribeckParameters truth = StribeckParameters::PaperTable2();
-  const Measurements data = GenerateStribeckSweep(truth, ParseSpeedSweep("log:0.02:5:20"), 0.0, 1);
+  const Measurements data = testing::StribeckSweep(truth, "log:0.02:5:20", 0.0, 1);
   nlohmann::json json;
   AddFitCurves(FitWith(truth), data, &json);
   ASSERT_EQ(json["curves"]["residual"].size(), data.size());
@@ -38,7 +40,7 @@ TEST(CurvesJson, ResidualsOfTheTrueModelOnNoiseFreeDataAreZero) {
 
 TEST(CurvesJson, ResidualOfAViscousErrorIsThatErrorTimesSpeedOnItsBranchOnly) {
   const StribeckParameters truth = StribeckParameters::PaperTable2();
-  const Measurements data = GenerateStribeckSweep(truth, ParseSpeedSweep("lin:0.1:4:15"), 0.0, 1);
+  const Measurements data = testing::StribeckSweep(truth, "lin:0.1:4:15", 0.0, 1);
   StribeckParameters off = truth;
   off[StribeckParameters::kSigmaPos] += 0.1;
   nlohmann::json json;
@@ -51,7 +53,7 @@ TEST(CurvesJson, ResidualOfAViscousErrorIsThatErrorTimesSpeedOnItsBranchOnly) {
 
 TEST(CurvesJson, CurveSpansEachBranchAscendingAndFollowsTheModel) {
   const StribeckParameters truth = StribeckParameters::PaperTable2();
-  const Measurements data = GenerateStribeckSweep(truth, ParseSpeedSweep("log:0.02:5:20"), 0.0, 1);
+  const Measurements data = testing::StribeckSweep(truth, "log:0.02:5:20", 0.0, 1);
   nlohmann::json json;
   AddFitCurves(FitWith(truth), data, &json);
   const nlohmann::json& positive = json["curves"]["positive"];
@@ -73,8 +75,8 @@ TEST(CurvesJson, CurveSpansEachBranchAscendingAndFollowsTheModel) {
 }
 
 TEST(CurvesJson, BranchWithoutDataHasAnEmptyCurve) {
-  const Measurements data = GenerateStribeckSweep(StribeckParameters::PaperTable2(),
-                                                  {0.5, 1.0, 2.0}, 0.0, 1);
+  const Measurements data =
+      testing::StribeckSweep(StribeckParameters::PaperTable2(), "0.5,1,2", 0.0, 1);
   nlohmann::json json;
   AddFitCurves(FitWith(StribeckParameters::PaperTable2()), data, &json);
   EXPECT_EQ(json["curves"]["positive"]["speed"].size(), 200u);

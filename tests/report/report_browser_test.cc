@@ -157,7 +157,7 @@ TEST(ReportBrowser, DiagnosePageDrawsResidualPerSignalAndTheFitBeforeAndAfter) {
                        {"ic", -200.0}}}},
       {"missing_effect", "quadratic-viscous"},
       {"remaining_structure", false},
-      {"failing_regions", {{{"signal", "speed"}, {"from", 2.0}, {"to", 3.0}}}},
+      {"failing_bins", {{{"signal", "speed"}, {"from", 2.0}, {"to", 3.0}}}},
   };
   const std::string html = TempPath("diagnose.html");
   WriteFileAtomically(html, RenderHtmlReport({result}));

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "frictune/report/fit_json.h"
+#include "frictune/friction/model_json.h"
 #include "frictune/sim/simulation.h"
 #include "test_support.h"
 

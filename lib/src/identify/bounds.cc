@@ -1,5 +1,6 @@
 #include "frictune/identify/bounds.h"
 
+#include <stdexcept>
 
 namespace frictune {
 

@@ -60,8 +60,8 @@ struct Projection {
         for (int j = first; j < std::min(m, first + kChunk); ++j) A(r, j) = torque.v[j - first];
       }
     }
-    // A coefficient-wise product: Eigen's GEMM would fork OpenMP threads for these few
-    // columns on every profile evaluation, which costs far more than the product itself.
+    // A coefficient-wise product: for these few columns Eigen's blocked GEMM (which forks
+    // threads wherever Eigen is built with OpenMP) costs more than the product itself.
     const Eigen::MatrixXd G = A.transpose().lazyProduct(A);
     const Eigen::VectorXd g = A.transpose() * b;
     const Eigen::VectorXd theta = BoundedLeastSquares(G, g, lower, upper);

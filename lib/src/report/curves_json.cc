@@ -93,4 +93,42 @@ void AddFitCurves(const Fit& fit, const Measurements& data, nlohmann::json* fit_
                            {"negative", BranchCurve(curve, data, -1.0)}};
 }
 
+void AddDiagnosisCurves(const Diagnosis& d, const Measurements& data, nlohmann::json* json) {
+  auto model_torque = [&data](const std::vector<double>& residuals) {
+    std::vector<double> torque(data.size());
+    for (std::size_t i = 0; i < data.size(); ++i) torque[i] = data.torque[i] - residuals[i];
+    return torque;
+  };
+  (*json)["measurements"] = MeasurementsJson(data);
+  (*json)["base"]["residuals"] = d.current.residuals;
+  (*json)["base"]["model_torque"] = model_torque(d.current.residuals);
+  (*json)["best"] = nullptr;
+  for (std::size_t c = 0; c < d.candidates.size(); ++c) {
+    const CandidateResult& candidate = d.candidates[c];
+    (*json)["candidates"][c]["ic"] = candidate.score.bic;
+    if (d.missing_effect && candidate.name == *d.missing_effect) {
+      (*json)["best"] = {{"effect", candidate.name},
+                         {"rms", candidate.score.rms},
+                         {"residuals", candidate.score.residuals},
+                         {"model_torque", model_torque(candidate.score.residuals)}};
+    }
+  }
+  nlohmann::json bins = nlohmann::json::array();
+  for (const SignalStructure& s : d.structure.signals) {
+    if (!s.significant || s.binned.bins.empty()) continue;
+    const ResidualBin* worst = &s.binned.bins.front();
+    for (const ResidualBin& bin : s.binned.bins) {
+      if (std::abs(bin.mean) > std::abs(worst->mean)) worst = &bin;
+    }
+    const bool speed = s.key == "speed_pos" || s.key == "speed_neg";
+    const double sign = s.key == "speed_neg" ? -1.0 : 1.0;
+    const double from = speed ? sign * worst->low : worst->low;
+    const double to = speed ? sign * worst->high : worst->high;
+    bins.push_back({{"signal", speed ? "speed" : s.key},
+                    {"from", std::min(from, to)},
+                    {"to", std::max(from, to)}});
+  }
+  (*json)["failing_bins"] = bins;
+}
+
 }  // namespace frictune

@@ -8,6 +8,8 @@
 
 #include "frictune/validation.h"
 
+#include "../optimize/worker_team.h"
+
 namespace frictune {
 namespace {
 
@@ -217,13 +219,18 @@ Evaluation TuningObjective::Evaluate(const std::vector<double>& values, int thre
   Evaluation evaluation;
   evaluation.scenarios.resize(n);
   std::vector<std::exception_ptr> errors(n);
-#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, std::min(threads, n))) if (threads > 1)
-  for (int i = 0; i < n; ++i) {
+  // Scenarios on sleeping worker threads (internal::WorkerTeam), each taking the next.
+  const auto run = [&](int i) {
     try {
       evaluation.scenarios[i] = Run(scenarios_[i], values);
     } catch (...) {
       errors[i] = std::current_exception();
     }
+  };
+  if (threads > 1 && n > 1) {
+    internal::WorkerTeam(std::min(threads, n)).Run(n, run);
+  } else {
+    for (int i = 0; i < n; ++i) run(i);
   }
   for (const std::exception_ptr& error : errors) {
     if (error) std::rethrow_exception(error);

@@ -1,6 +1,5 @@
 #include "frictune/tune/tuner.h"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +9,8 @@
 #include "frictune/optimize/genetic_algorithm.h"
 #include "frictune/optimize/nlopt_minimizer.h"
 #include "frictune/validation.h"
+
+#include "../optimize/worker_team.h"
 
 namespace frictune {
 namespace {
@@ -86,7 +87,7 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
   }
   const auto began = std::chrono::steady_clock::now();
   const Plan plan = ParseOptimizer(options_.optimizer);
-  const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  const int threads = options_.threads > 0 ? options_.threads : internal::AvailableCores();
   const std::size_t n = variables.size();
   const auto values_of = [&variables, n](const double* u) {
     std::vector<double> values(n);

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frictune/data/measurements.h"
+#include "frictune/diagnose/diagnosis.h"
 #include "frictune/identify/fit.h"
 
 namespace frictune {
@@ -23,5 +24,17 @@ nlohmann::json MeasurementsJson(const Measurements& data);
 //                      "positive"/"negative": {"speed": [...], "torque": [...]} (empty
 //                      for a branch without data).
 void AddFitCurves(const Fit& fit, const Measurements& data, nlohmann::json* fit_json);
+
+// Adds to the diagnose object `json` of `diagnosis` (on `data`) what its report draws:
+//   "measurements"     as MeasurementsJson,
+//   "base"             + "model_torque" and "residuals" at every row,
+//   "best"             {effect, rms, model_torque, residuals} of the missing effect's fit,
+//                      null when nothing is missing,
+//   "candidates"[i]    + "ic" (its BIC),
+//   "failing_bins"     [{signal, from, to}]: per significant binned test, the range of the
+//                      bin with the largest mean residual (speed ranges as |speed|, signal
+//                      "speed" with the branch's sign).
+void AddDiagnosisCurves(const Diagnosis& diagnosis, const Measurements& data,
+                        nlohmann::json* json);
 
 }  // namespace frictune

@@ -6,7 +6,7 @@
 //   best             {effect, rms, model_torque: [...], residuals: [...]}, null when
 //                    nothing is missing
 //   candidates[i]    also held_out_rms and ic where computed
-//   failing_regions  [{signal, from, to}]: ranges of a signal where the base model fails
+//   failing_bins     [{signal, from, to}]: ranges of a signal where the base model fails
 "use strict";
 
 FrictuneReport.page("diagnose", (results) => {
@@ -16,7 +16,7 @@ FrictuneReport.page("diagnose", (results) => {
   const residualChart = (signal) => ({
     title: "Residual against " + signal,
     x: { label: signal, speed: signal === "speed" }, y: { label: "residual [N*m]" },
-    bands: (d.failing_regions || []).filter((r) => r.signal === signal),
+    bands: (d.failing_bins || []).filter((r) => r.signal === signal),
     series: [{ label: "base model", x: m[signal], y: d.base.residuals, points: true },
              ...(d.best ? [{ label: "with " + d.best.effect, x: m[signal], y: d.best.residuals,
                              points: true }] : [])],
