@@ -158,14 +158,15 @@ TEST_F(Cli, BadBoundExitsTwoNamingOptionAndValue) {
   const CommandResult range = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=0:1");
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_EQ(range.output,
-            "error: --bound 'vs_pos=0:1': lower bound of vs_pos must be > 0 (a Stribeck speed), "
-            "while 0 was given\n");
+            "error: --bound 'vs_pos=0:1': lower bound of vs_pos must be > 0 (Stribeck speed, "
+            "positive branch, searched on a log scale), while 0 was given\n");
   const CommandResult syntax = Frictune("identify " + testing::Table2SweepPath() + " --bound vs_pos=a:1");
   EXPECT_EQ(syntax.exit_code, 2);
   EXPECT_EQ(syntax.output, "error: --bound: bound 'vs_pos=a:1': 'a' is not a finite number\n");
   const CommandResult name = Frictune("identify " + testing::Table2SweepPath() + " --bound vs=0.1:1");
   EXPECT_EQ(name.exit_code, 2);
-  EXPECT_NE(name.output.find("unknown Stribeck parameter 'vs'"), std::string::npos) << name.output;
+  EXPECT_NE(name.output.find("unknown parameter 'vs' (this model has Fc_pos,"), std::string::npos)
+      << name.output;
 }
 
 // Values checked by the library's own rules are still found while parsing: exit 2 naming

@@ -55,8 +55,8 @@ TEST(DefaultBounds, ValidationNamesTheOffendingParameter) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
     EXPECT_EQ(std::string(error.what()),
-              "lower bound of vs_pos must be > 0 (Stribeck speed, positive branch, searched "
-              "on a log scale), while 0 was given");
+              "'vs_pos=0:1': lower bound of vs_pos must be > 0 (Stribeck speed, positive "
+              "branch, searched on a log scale), while 0 was given");
   }
   EXPECT_THROW(BaseBounds(Sweep(1.0, 1.0), {"Fs_neg=2:1"}), std::invalid_argument);
   EXPECT_THROW(BaseBounds(Sweep(1.0, 1.0), {"Fc_neg=-1:1"}), std::invalid_argument);
