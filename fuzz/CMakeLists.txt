@@ -21,6 +21,7 @@ set(lib ${CMAKE_CURRENT_SOURCE_DIR}/../lib)
 add_library(frictune_parsers STATIC
   ${lib}/src/common/validation.cc
   ${lib}/src/control/switching_function.cc
+  ${lib}/src/data/csv_text.cc
   ${lib}/src/data/csv_reader.cc
   ${lib}/src/data/drive.cc
   ${lib}/src/data/measurements.cc

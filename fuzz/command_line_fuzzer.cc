@@ -1,5 +1,6 @@
 // The small parsers behind command-line values: --bound NAME=LOWER:UPPER, --set KEY=VALUE,
-// --speeds and --add EFFECT[:option=value][,...]. The first byte chooses the parser, the rest is the value as typed. Each
+// --speeds and --add EFFECT[:option=value][,...]. The first byte chooses the parser (0
+// bound, 1 set, 2 speeds, 3 effects, modulo 4), the rest is the value as typed. Each
 // either gives a result that keeps its promises or throws std::invalid_argument.
 
 #include <cmath>
@@ -76,10 +77,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         Set(value);
         break;
       case 2:
-        Effects(value);
+        Speeds(value);
         break;
       default:
-        Speeds(value);
+        Effects(value);
         break;
     }
   } catch (const std::invalid_argument&) {
