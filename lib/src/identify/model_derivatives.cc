@@ -17,13 +17,24 @@ ModelDerivatives::ModelDerivatives(const FrictionModel& model, const ModelData& 
 
 ModelDerivatives::~ModelDerivatives() = default;
 
+namespace {
+
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// e_I of every row and its Jacobian at p, in one pass of the jets.
+void Evaluate(const ceres::CostFunction& residuals, const double* p, Eigen::VectorXd* values,
+              RowMajorMatrix* jacobian) {
+  double* jacobians[] = {jacobian->data()};
+  residuals.Evaluate(&p, values->data(), jacobians);
+}
+
+}  // namespace
+
 Eigen::MatrixXd ModelDerivatives::ResidualJacobian(const double* p) const {
   const auto rows = static_cast<Eigen::Index>(impl_->data.size());
-  const int columns = impl_->model.ParameterCount();
   Eigen::VectorXd residuals(rows);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, columns);
-  double* jacobians[] = {jacobian.data()};
-  impl_->residuals->Evaluate(&p, residuals.data(), jacobians);
+  RowMajorMatrix jacobian(rows, impl_->model.ParameterCount());
+  Evaluate(*impl_->residuals, p, &residuals, &jacobian);
   return jacobian;
 }
 
@@ -31,9 +42,8 @@ double ModelDerivatives::CostAndGradient(const double* p, double* gradient) cons
   const auto rows = static_cast<Eigen::Index>(impl_->data.size());
   const int columns = impl_->model.ParameterCount();
   Eigen::VectorXd residuals(rows);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, columns);
-  double* jacobians[] = {jacobian.data()};
-  impl_->residuals->Evaluate(&p, residuals.data(), jacobians);
+  RowMajorMatrix jacobian(rows, columns);
+  Evaluate(*impl_->residuals, p, &residuals, &jacobian);
   Eigen::Map<Eigen::VectorXd>(gradient, columns) = jacobian.transpose() * residuals;
   return 0.5 * residuals.squaredNorm();
 }
