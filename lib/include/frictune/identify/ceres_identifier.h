@@ -8,9 +8,10 @@ namespace frictune {
 
 // Nonlinear least squares with Ceres: minimises 1/2 sum rho(e_I^2), e_I of eq. (28), over
 // the search box (bound constraints, not penalties), with the Jacobian by automatic
-// differentiation of StribeckTorque. Without a robust loss rho(s) = s and the objective
-// is J_e of eq. (29). Each branch is one parameter block of four; a branch without data
-// has no block and stays unidentified. Starts from the problem's start point, or from
+// differentiation of FrictionModel::Torque (dynamic jets; any model). Without a robust
+// loss rho(s) = s and the objective is J_e of eq. (29). The model's parameters are one
+// block; those of a branch without data are held and stay unidentified. A robust loss is
+// refused for LuGre, whose rows share one state. Starts from the problem's start point, or from
 // DataDerivedGuess when there is none. Ceres' summary (termination, message, iterations,
 // initial and final cost) becomes the Fit's stage.
 class CeresIdentifier : public Identifier {
