@@ -14,6 +14,7 @@
 #include "frictune/sim/trajectory.h"
 #include "frictune/tune/objective.h"
 #include "frictune/tune/scenario.h"
+#include "frictune/tune/scenario_file.h"
 #include "frictune/tune/tuner.h"
 #include "frictune/tune/variables.h"
 
@@ -76,12 +77,10 @@ Setup Prepare(const TuneOptions& options) {
     scenarios = ScenariosFromJson(DefaultScenariosJson(options.duration), "default scenarios",
                                   setup.base);
   } else {
-    const nlohmann::json file = ReadJsonFile(options.scenarios_path);
-    ApplyObjectiveJson(file, options.scenarios_path, &settings);
-    if (!file.contains("scenarios")) {
-      throw std::invalid_argument(options.scenarios_path + ": no \"scenarios\" list");
-    }
-    scenarios = ScenariosFromJson(file["scenarios"], options.scenarios_path, setup.base);
+    ScenarioFile file =
+        ScenarioFileFromJson(ReadJsonFile(options.scenarios_path), options.scenarios_path, setup.base);
+    settings = file.settings;
+    scenarios = std::move(file.scenarios);
   }
   if (!options.combine.empty()) settings.combine = options.combine;
   for (const std::string& requirement : options.requirements) {

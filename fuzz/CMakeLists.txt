@@ -44,8 +44,52 @@ add_library(frictune_parsers STATIC
 target_include_directories(frictune_parsers PUBLIC ${lib}/include)
 target_link_libraries(frictune_parsers PUBLIC nlohmann_json::nlohmann_json)
 
-foreach(name csv_reader sim_config command_line fit_json)
+# Scenario files resolve each scenario's friction and may identify a compensation from a
+# sweep (the separable solver and what it stands on); their objective settings are defined
+# beside the objective, which runs the closed loop.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)  # for its Jet header only
+find_package(NLopt REQUIRED)
+find_package(Boost REQUIRED)
+find_package(Threads REQUIRED)
+add_library(frictune_scenarios STATIC
+  ${lib}/src/data/differentiate.cc
+  ${lib}/src/friction/synthetic.cc
+  ${lib}/src/identify/bounded_least_squares.cc
+  ${lib}/src/identify/bounds.cc
+  ${lib}/src/identify/identifier.cc
+  ${lib}/src/identify/model_data.cc
+  ${lib}/src/identify/model_derivatives.cc
+  ${lib}/src/identify/objective.cc
+  ${lib}/src/identify/position_period.cc
+  ${lib}/src/identify/separable_identifier.cc
+  ${lib}/src/identify/uncertainty.cc
+  ${lib}/src/control/anftsm.cc
+  ${lib}/src/control/nominal_model.cc
+  ${lib}/src/control/nonsingular_terminal_sliding_mode.cc
+  ${lib}/src/control/pid.cc
+  ${lib}/src/control/sliding_mode.cc
+  ${lib}/src/control/terminal_sliding_mode.cc
+  ${lib}/src/optimize/worker_team.cc
+  ${lib}/src/plant/disturbance.cc
+  ${lib}/src/plant/equilibrator.cc
+  ${lib}/src/plant/manipulator.cc
+  ${lib}/src/sim/encoder.cc
+  ${lib}/src/sim/metrics.cc
+  ${lib}/src/sim/reference.cc
+  ${lib}/src/sim/simulation.cc
+  ${lib}/src/sim/simulator.cc
+  ${lib}/src/sim/trajectory.cc
+  ${lib}/src/tune/objective.cc
+  ${lib}/src/tune/scenario.cc
+  ${lib}/src/tune/scenario_file.cc
+  ${lib}/src/tune/variables.cc)
+target_link_libraries(frictune_scenarios PUBLIC frictune_parsers Eigen3::Eigen Ceres::ceres
+                      NLopt::nlopt Boost::headers Threads::Threads)
+
+foreach(name csv_reader sim_config command_line fit_json tune_scenarios)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)
   target_link_libraries(fuzz_${name} PRIVATE frictune_parsers)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+target_link_libraries(fuzz_tune_scenarios PRIVATE frictune_scenarios)

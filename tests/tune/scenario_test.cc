@@ -1,4 +1,5 @@
 #include "frictune/tune/scenario.h"
+#include "frictune/tune/scenario_file.h"
 
 #include <fstream>
 
@@ -104,6 +105,50 @@ TEST(TuneScenarios, AFileNamesTheBadScenarioAndKey) {
   EXPECT_NE(message(nlohmann::json::parse(R"([{"name": "x", "colour": 1}])")).find("colour"),
             std::string::npos);
   EXPECT_NE(message(nlohmann::json::array()).find("non-empty"), std::string::npos);
+}
+
+// Found by fuzz_tune_scenarios: a name that is not a string escaped as a JSON type error.
+TEST(TuneScenarios, ANameThatIsNotAStringIsRefused) {
+  try {
+    ScenariosFromJson(nlohmann::json::parse(R"([{"name": {"speeds": "log:0.05:2:6"}}])"), "s.json",
+                      SimulationConfig{});
+    FAIL() << "a scenario named by an object was accepted";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind("s.json: scenario 1", 0), 0u) << what;
+    EXPECT_NE(what.find("name must be a string"), std::string::npos) << what;
+  }
+}
+
+// The file reader takes the objective's settings and the scenarios from one object, and
+// says when the list is missing.
+TEST(TuneScenarios, AScenarioFileHoldsSettingsAndScenarios) {
+  const ScenarioFile file = ScenarioFileFromJson(
+      nlohmann::json::parse(R"({"combine": "mean", "scenarios": [{"name": "a", "weight": 2}]})"),
+      "f.json", SimulationConfig{});
+  EXPECT_EQ(file.settings.combine, "mean");
+  ASSERT_EQ(file.scenarios.size(), 1u);
+  EXPECT_EQ(file.scenarios[0].weight, 2.0);
+  EXPECT_THROW(ScenarioFileFromJson(nlohmann::json::parse(R"({"combine": "mean"})"), "f.json",
+                                    SimulationConfig{}),
+               std::invalid_argument);
+}
+
+// A compensation sweep of more speeds than kMaxCompensationSpeeds is refused before it is
+// generated and fitted, naming the count.
+TEST(TuneScenarios, AnOversizedCompensationSweepIsRefused) {
+  SimulationConfig base;
+  ResolveFriction(&base);
+  IdentifiedCompensation how;
+  how.speeds = "log:0.02:5:1001";  // 2002 speeds, both directions
+  try {
+    IdentifyCompensation(base.plant_friction, how);
+    FAIL() << "a sweep of 2002 speeds was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("gives 2002 speeds"), std::string::npos) << error.what();
+  }
+  how.speeds = "log:0.02:5:1000";  // exactly the limit
+  EXPECT_NO_THROW(IdentifyCompensation(base.plant_friction, how));
 }
 
 }  // namespace

@@ -1,1 +1,1 @@
-target_sources(frictune PRIVATE scenario.cc variables.cc objective.cc tuner.cc)
+target_sources(frictune PRIVATE scenario.cc scenario_file.cc variables.cc objective.cc tuner.cc)

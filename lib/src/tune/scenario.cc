@@ -44,6 +44,12 @@ JointFriction IdentifyCompensation(const JointFriction& plant, const IdentifiedC
   RequireAtLeast("identified_compensation.noise_sd", how.noise_sd, 0.0);
   SyntheticMotion motion;
   motion.speeds = ParseSpeedSweep(how.speeds);
+  if (motion.speeds.size() > kMaxCompensationSpeeds) {
+    throw std::invalid_argument("identified_compensation.speeds '" + how.speeds + "' gives " +
+                                std::to_string(motion.speeds.size()) + " speeds; a compensation "
+                                "sweep needs far fewer (at most " +
+                                std::to_string(kMaxCompensationSpeeds) + ")");
+  }
   const Measurements sweep = GenerateMeasurements(plant.model, motion, how.noise_sd, how.seed);
   const FrictionModel base;
   const ModelData prepared = PrepareModelData(sweep, base);
@@ -66,6 +72,9 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
     const std::string at = source + ": scenario " + std::to_string(i + 1);
     if (!entry.is_object()) Reject(at, "must be an object");
     TuneScenario scenario;
+    if (entry.contains("name") && !entry["name"].is_string()) {
+      Reject(at, "name must be a string, while " + entry["name"].dump() + " was given");
+    }
     scenario.name = entry.value("name", "scenario " + std::to_string(i + 1));
     const std::string where = source + ": scenario '" + scenario.name + "'";
     for (const auto& [key, value] : entry.items()) {

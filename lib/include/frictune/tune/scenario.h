@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ struct IdentifiedCompensation {
   double noise_sd = 0.5;                 // torque noise [N*m], >= 0
   std::uint64_t seed = 7;
 };
+// A sweep's speeds at most, both directions counted: a real identification sweep has tens,
+// and a fit to more only costs time when each tune starts.
+constexpr std::size_t kMaxCompensationSpeeds = 2000;
 // The friction fitted to the sweep; throws std::invalid_argument for a disabled plant
 // friction or a bad setting.
 JointFriction IdentifyCompensation(const JointFriction& plant, const IdentifiedCompensation& how);
