@@ -5,13 +5,16 @@
 #include <string>
 
 #include "command.h"
+#include "frictune/diagnose/diagnosis.h"
 #include "frictune/fleet/batch.h"
+#include "frictune/fleet/diagnose_joint.h"
 #include "frictune/fleet/identify_joint.h"
 #include "frictune/fleet/manifest.h"
 #include "frictune/fleet/result_store.h"
 #include "frictune/fleet/shard.h"
 #include "frictune/identify/pipeline.h"
 #include "identifier_options.h"
+#include "model_option.h"
 
 namespace frictune::cli {
 namespace {
@@ -23,7 +26,9 @@ struct BatchCommandOptions {
   std::string command = "identify";
   std::string method = "ga";
   int jobs = 0;
-  IdentifierSettings settings;  // the fit options of identify
+  IdentifierSettings settings;  // the fit options of identify (and the drive, for both)
+  std::string model = "base";   // diagnose: the model diagnosed
+  DiagnoseOptions diagnose;
   std::string canonical;        // the options that decide a result, as text
   Shard resolved_shard;
 };
@@ -71,22 +76,32 @@ int RunBatchCommand(BatchCommandOptions options) {
   const Shard shard = options.resolved_shard;
   const Manifest manifest = ReadManifest(options.manifest_path);
   const ResultStore store(options.out);
-  PipelineOptions pipeline_options = options.settings.pipeline;
-  pipeline_options.nlopt.seed = pipeline_options.ga.seed;
-  // Joints run in parallel; a GA inside one joint would only compete for the same cores.
-  if (options.jobs != 1) pipeline_options.ga.threads = 1;
-  const IdentificationPipeline pipeline(options.method, pipeline_options);
-  const JointAnalysis analysis = IdentifyAnalysis(
-      pipeline, options.settings.drive, options.settings.csv,
-      options.settings.effects.empty() ? std::vector<Effect>{}
-                                       : ParseEffectList(options.settings.effects),
-      options.settings.bounds);
+  const bool diagnose = options.command == "diagnose";
+  std::unique_ptr<IdentificationPipeline> pipeline;  // identify's; outlives the analysis
+  JointAnalysis analysis;
+  if (diagnose) {
+    options.diagnose.structure.seed = options.settings.pipeline.ga.seed;
+    analysis = DiagnoseAnalysis(options.settings.drive, options.settings.csv,
+                                ParseModel(options.model), options.diagnose);
+  } else {
+    PipelineOptions pipeline_options = options.settings.pipeline;
+    pipeline_options.nlopt.seed = pipeline_options.ga.seed;
+    // Joints run in parallel; a GA inside one joint would only compete for the same cores.
+    if (options.jobs != 1) pipeline_options.ga.threads = 1;
+    pipeline = std::make_unique<IdentificationPipeline>(options.method, pipeline_options);
+    analysis = IdentifyAnalysis(*pipeline, options.settings.drive, options.settings.csv,
+                                options.settings.effects.empty()
+                                    ? std::vector<Effect>{}
+                                    : ParseEffectList(options.settings.effects),
+                                options.settings.bounds);
+  }
 
   std::size_t in_shard = 0;
   for (std::size_t k = 0; k < manifest.entries.size(); ++k) in_shard += shard.Contains(k);
   std::cout << "frictune batch: " << manifest.source << ", shard " << shard.ToString() << ": "
             << in_shard << " of " << manifest.entries.size() << " joints; " << options.command
-            << " --method " << options.method << "; results in " << store.folder() << '\n'
+            << (diagnose ? " --model " + options.model : " --method " + options.method)
+            << "; results in " << store.folder() << '\n'
             << std::flush;
 
   BatchReporter reporter(options.settings.quiet, "batch " + shard.ToString());
@@ -107,7 +122,7 @@ int RunBatchCommand(BatchCommandOptions options) {
 void AddBatchCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<BatchCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "batch", "Identify every joint of a fleet manifest, resumably, in shards for a cluster");
+      "batch", "Identify or diagnose every joint of a fleet manifest, resumably, in shards");
   command->footer(
       "MANIFEST.csv has one row per joint: 'joint' (an id, which names DIR/<joint>.json),\n"
       "'data' (its log, relative to the manifest) and optionally 'reference' (an identify\n"
@@ -118,8 +133,14 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       "a killed run resumes where it stopped; a joint that fails gets an error record and\n"
       "the batch goes on. Joints run in parallel (--jobs); the GA's own threads are then 1,\n"
       "which changes no result. Then 'frictune merge DIR' makes the fleet table.\n"
+      "--command identify (the default) fits each log as 'frictune identify' does, with\n"
+      "--method, --add, --bound and the GA, Ceres and NLopt options; --command diagnose\n"
+      "diagnoses each as 'frictune diagnose' does, with --model, --folds and --seed, and\n"
+      "merge lists each joint's missing effect. The drive options and --flip-sign apply\n"
+      "to both; an option of the other command is an error.\n"
       "\nExamples:\n"
       "  frictune batch fleet.csv --out results --method separable\n"
+      "  frictune batch fleet.csv --out diagnosed --command diagnose --model +quadratic-viscous\n"
       "  frictune batch fleet.csv --out results --shard 2/8 --method ga+ceres --seed 3\n"
       "  frictune batch fleet.csv --out results --shard auto   (inside sbatch --array=0-7)");
   command->add_option("MANIFEST.csv", options->manifest_path, "Fleet manifest")
@@ -137,23 +158,53 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       ->configurable(false);
   command
       ->add_option("--command", options->command,
-                   "identify (diagnose is planned: it needs the diagnose command)")
-      ->check(CLI::IsMember({"identify"}))
+                   "identify (fit each log) or diagnose (where the model fails, which\n"
+                   "effect is missing)")
+      ->check(CLI::IsMember({"identify", "diagnose"}))
       ->capture_default_str();
-  command
-      ->add_option("--method", options->method,
-                   "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
-      ->capture_default_str();
+  // Options of one command only, refused with the other.
+  std::vector<const CLI::Option*> identify_only = {
+      command
+          ->add_option("--method", options->method,
+                       "ga | separable | ceres | nlopt:ALGORITHM | ga+ceres | ga+nlopt:ALGORITHM")
+          ->capture_default_str()};
+  const std::vector<const CLI::Option*> diagnose_only = {
+      AddModelOption(*command, &options->model),
+      command->add_option("--folds", options->diagnose.folds, "diagnose: cross-validation folds")
+          ->check(CLI::Range(2, 50))
+          ->capture_default_str()};
   command->add_option("--jobs", options->jobs, "Joints analysed at once (0 = every core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->configurable(false);
   command->add_flag("--quiet", options->settings.quiet, "No progress on stderr")
       ->configurable(false);
+  const std::size_t before_fit = command->get_options().size();
   AddFitOptions(*command, &options->settings);
+  // What decides a fit is identify's, but for what reads the log and --seed (which seeds
+  // diagnose's permutation tests).
+  CLI::App drive_options;
+  Drive drive;
+  AddDriveOptions(drive_options, &drive);
+  const std::vector<CLI::Option*> fit = command->get_options();
+  for (std::size_t i = before_fit; i < fit.size(); ++i) {
+    const std::string name = fit[i]->get_name();
+    if (name != "--seed" && name != "--flip-sign" && !drive_options.get_option_no_throw(name)) {
+      identify_only.push_back(fit[i]);
+    }
+  }
   // The thread count of the GA never changes a result, so it is not part of the input.
   command->get_option("--threads")->configurable(false);
-  command->callback([options, command, runner] {
+  command->callback([options, command, runner, identify_only, diagnose_only] {
+    const bool diagnose = options->command == "diagnose";
+    for (const CLI::Option* option : diagnose ? identify_only : diagnose_only) {
+      if (option->count() > 0) {
+        throw CLI::ValidationError(option->get_name(),
+                                   std::string("applies to --command ") +
+                                       (diagnose ? "identify" : "diagnose") + ", not to --command " +
+                                       options->command);
+      }
+    }
     options->resolved_shard = ResolveShard(options->shard);
     CheckMethods("--method", {options->method}, options->settings.pipeline);
     // A misspelt bound would otherwise fail every joint of the fleet, one record at a time.

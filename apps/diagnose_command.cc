@@ -12,6 +12,7 @@
 #include "frictune/diagnose/diagnosis_json.h"
 #include "frictune/report/curves_json.h"
 #include "frictune/report/output_file.h"
+#include "model_option.h"
 
 namespace frictune::cli {
 namespace {
@@ -26,26 +27,6 @@ struct DiagnoseSettings {
   bool quiet = false;
   DiagnoseOptions options;
 };
-
-// "base", "+quadratic-viscous+position-ripple:harmonics=3", "base+temperature" or a comma
-// list "quadratic-viscous,temperature".
-FrictionModel ParseModel(const std::string& text) {
-  std::string rest = text;
-  if (rest.rfind("base", 0) == 0) rest = rest.substr(4);
-  if (rest.empty()) return FrictionModel();
-  if (rest.find('+') == std::string::npos) return FrictionModel(ParseEffectList(rest));
-  std::vector<Effect> effects;
-  std::size_t begin = rest[0] == '+' ? 1 : 0;
-  while (begin <= rest.size()) {
-    const std::size_t end = rest.find('+', begin);
-    const std::string item = rest.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    if (item.empty()) throw std::invalid_argument("empty effect name in '" + text + "'");
-    effects.push_back(ParseEffect(item));
-    if (end == std::string::npos) break;
-    begin = end + 1;
-  }
-  return FrictionModel(effects);
-}
 
 std::string Num(double value, const char* format = "%.4g") {
   char text[48];
@@ -181,18 +162,7 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner) {
       "\nExamples:\n  frictune diagnose log.csv\n  frictune diagnose log.csv --model +position-ripple\n"
       "  frictune diagnose log.csv --auto --json diagnosis.json");
   command->add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
-  command->add_option("--model", settings->model,
-                      "The model to diagnose: base, or base with effects, '+EFFECT[+EFFECT...]'\n"
-                      "(e.g. +quadratic-viscous+position-ripple:harmonics=3)")
-      ->capture_default_str()
-      ->check([](const std::string& text) {
-        try {
-          ParseModel(text);
-        } catch (const std::invalid_argument& error) {
-          return std::string(error.what());
-        }
-        return std::string();
-      });
+  AddModelOption(*command, &settings->model);
   command->add_flag("--auto", settings->automatic,
                     "Add the missing effect and diagnose again until nothing is missing");
   command->add_option("--folds", settings->options.folds, "Cross-validation folds")

@@ -89,6 +89,18 @@ TEST(EstimatesFromFitJson, ReadsABatchRecordThroughItsResultAndRoundTrips) {
   EXPECT_EQ(back.standard_error, estimates.standard_error);
 }
 
+// A diagnosed model (diagnose's `base`) lists its standard errors per parameter.
+TEST(EstimatesFromFitJson, ReadsTheStandardErrorsOfADiagnosedModel) {
+  const nlohmann::json base = {
+      {"params", {{"Fc_pos", 7.0}, {"vs_pos", 0.1}}},
+      {"parameters",
+       {{{"name", "Fc_pos"}, {"value", 7.0}, {"standard_error", 0.02}},
+        {{"name", "vs_pos"}, {"value", 0.1}, {"standard_error", nullptr}}}}};
+  const ParameterEstimates estimates = EstimatesFromFitJson(base, "diagnosis.json");
+  EXPECT_EQ(estimates.standard_error.at("Fc_pos"), 0.02);
+  EXPECT_TRUE(std::isnan(estimates.standard_error.at("vs_pos")));
+}
+
 TEST(EstimatesFromFitJson, NamesTheSourceOfABadFit) {
   try {
     EstimatesFromFitJson(nlohmann::json{{"rms", 1.0}}, "old.json");

@@ -17,7 +17,9 @@
 #include "apps/run_frictune.h"
 #include "fleet/fleet_test_support.h"
 #include "frictune/data/csv_reader.h"
+#include "frictune/data/speed_sweep.h"
 #include "frictune/friction/model_json.h"
+#include "frictune/friction/synthetic.h"
 #include "frictune/report/fit_json.h"
 #include "test_support.h"
 
@@ -303,6 +305,63 @@ TEST_F(FleetCli, BadRowsGetErrorRecordsWithTheirReasonAndTheBatchGoesOn) {
             std::string::npos);
   EXPECT_NE(errors.at("noref").get<std::string>().find("nothing.json: cannot open file"),
             std::string::npos);
+}
+
+// A diagnosed fleet: ten of this year's joints against their references (j000 and j005
+// worn) and four whose logs hide a quadratic drag. Merge names the drag where it is hidden
+// and nothing elsewhere, and flags the worn joints from the diagnosed base fits' standard
+// errors as it does from identify's.
+TEST_F(FleetCli, ADiagnosedFleetNamesTheMissingEffectAndStillFlagsDrift) {
+  std::filesystem::create_directories(Path("drag"));
+  std::string manifest = "joint,data,reference\n";
+  for (int j = 0; j < 10; ++j) {
+    manifest += JointId(j) + ",now/" + JointId(j) + ".csv,references/" + JointId(j) + ".json\n";
+  }
+  SyntheticMotion sweep;
+  sweep.speeds = ParseSpeedSweep("log:0.02:5:50");
+  const ParameterizedModel drag = WithHiddenEffects(
+      PaperTable2Model(), {ParseHiddenEffect("quadratic-viscous:cq_pos=0.3,cq_neg=0.3")}, sweep);
+  for (int j = 0; j < 4; ++j) {
+    const std::string id = "drag" + std::to_string(j);
+    WriteText(Path("drag/" + id + ".csv"),
+              FormatMeasurementsCsv(GenerateMeasurements(drag, sweep, 0.02, 300 + j), {}));
+    manifest += id + ",drag/" + id + ".csv,\n";
+  }
+  WriteText(Path("diagnose.csv"), manifest);
+  for (const char* shard : {"0/2", "1/2"}) {
+    const auto run = Frictune("batch " + Path("diagnose.csv") + " --out " + Path("diagnosed") +
+                              " --command diagnose --shard " + shard + " --quiet");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  const auto merge = Frictune("merge " + Path("diagnosed") + " --json " + Path("diagnosed.json"));
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_NE(merge.output.find("missing effect: none 10; quadratic-viscous 4;"), std::string::npos)
+      << merge.output;
+  const nlohmann::json table = nlohmann::json::parse(ReadText(Path("diagnosed.json")));
+  ASSERT_EQ(table.at("joints").size(), 14u);
+  for (const nlohmann::json& joint : table.at("joints")) {
+    const std::string id = joint.at("joint").get<std::string>();
+    SCOPED_TRACE(id);
+    EXPECT_EQ(joint.at("command"), "diagnose");
+    const bool hidden = id.rfind("drag", 0) == 0;
+    EXPECT_EQ(joint.at("missing_effect"),
+              hidden ? nlohmann::json("quadratic-viscous") : nlohmann::json(nullptr));
+    if (hidden) continue;
+    const int j = std::stoi(id.substr(1));
+    EXPECT_EQ(joint.at("flagged").get<bool>(), Drifted(j));
+    EXPECT_TRUE(joint.at("drift").at("Fc_pos").at("z").is_number());
+  }
+  // The options of the other command are usage errors naming the option.
+  const auto method = Frictune("batch " + Path("diagnose.csv") + " --out " + Path("x") +
+                               " --command diagnose --method ga");
+  EXPECT_EQ(method.exit_code, 2);
+  EXPECT_NE(method.output.find("--method: applies to --command identify"), std::string::npos)
+      << method.output;
+  const auto model = Frictune("batch " + Path("diagnose.csv") + " --out " + Path("x") +
+                              " --model +temperature");
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.output.find("--model: applies to --command diagnose"), std::string::npos)
+      << model.output;
 }
 
 TEST(FleetCliUsage, BadShardsAreUsageErrorsNamingTheValue) {

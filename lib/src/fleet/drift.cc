@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <string>
 #include <stdexcept>
 
 #include "frictune/validation.h"
@@ -13,6 +15,31 @@ constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::json Number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// The standard errors a fit JSON gives, by parameter name: identify's under
+// `uncertainty.parameters.NAME`, a diagnosed model's (diagnose's `base`) in its
+// `parameters` list.
+std::map<std::string, double> StandardErrorsOf(const nlohmann::json& fit) {
+  std::map<std::string, double> errors;
+  auto read = [&errors](const std::string& name, const nlohmann::json& entry) {
+    if (entry.is_object() && entry.contains("standard_error") &&
+        entry.at("standard_error").is_number()) {
+      errors[name] = entry.at("standard_error").get<double>();
+    }
+  };
+  if (fit.contains("uncertainty") && fit.at("uncertainty").is_object() &&
+      fit.at("uncertainty").contains("parameters") &&
+      fit.at("uncertainty").at("parameters").is_object()) {
+    for (const auto& [name, entry] : fit.at("uncertainty").at("parameters").items()) read(name, entry);
+  } else if (fit.contains("parameters") && fit.at("parameters").is_array()) {
+    for (const nlohmann::json& entry : fit.at("parameters")) {
+      if (entry.is_object() && entry.contains("name") && entry.at("name").is_string()) {
+        read(entry.at("name").get<std::string>(), entry);
+      }
+    }
+  }
+  return errors;
 }
 
 }  // namespace
@@ -30,11 +57,7 @@ ParameterEstimates EstimatesFromFitJson(const nlohmann::json& json, const std::s
   if (!fit.is_object() || !fit.contains("params") || !fit.at("params").is_object()) {
     throw std::invalid_argument(source + ": no 'params' object (expected an identify JSON)");
   }
-  const nlohmann::json* errors = nullptr;
-  if (fit.contains("uncertainty") && fit.at("uncertainty").is_object() &&
-      fit.at("uncertainty").contains("parameters")) {
-    errors = &fit.at("uncertainty").at("parameters");
-  }
+  const std::map<std::string, double> errors = StandardErrorsOf(fit);
   ParameterEstimates estimates;
   for (const auto& [name, value] : fit.at("params").items()) {
     if (!value.is_null() && !value.is_number()) {
@@ -42,13 +65,8 @@ ParameterEstimates EstimatesFromFitJson(const nlohmann::json& json, const std::s
                                   ", not a number or null");
     }
     estimates.value[name] = value.is_number() ? value.get<double>() : kMissing;
-    double standard_error = kMissing;
-    if (errors && errors->contains(name) && errors->at(name).is_object() &&
-        errors->at(name).contains("standard_error") &&
-        errors->at(name).at("standard_error").is_number()) {
-      standard_error = errors->at(name).at("standard_error").get<double>();
-    }
-    estimates.standard_error[name] = standard_error;
+    const auto error = errors.find(name);
+    estimates.standard_error[name] = error != errors.end() ? error->second : kMissing;
   }
   return estimates;
 }

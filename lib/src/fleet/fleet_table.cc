@@ -274,6 +274,19 @@ std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t ma
   text << rows.size() << " joints: " << rows.size() - failed << " analysed, " << failed
        << " failed; " << flagged << " of " << with_reference
        << " with a reference flagged for drift\n";
+  // Diagnosed joints: how many lack which effect, the most common first.
+  std::map<std::string, std::size_t> missing;
+  for (const auto& row : rows) {
+    if (row.missing_effect) ++missing[row.missing_effect->empty() ? "none" : *row.missing_effect];
+  }
+  if (!missing.empty()) {
+    std::vector<std::pair<std::string, std::size_t>> counts(missing.begin(), missing.end());
+    std::stable_sort(counts.begin(), counts.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    text << "missing effect:";
+    for (const auto& [effect, count] : counts) text << ' ' << effect << ' ' << count << ';';
+    text << '\n';
+  }
   const auto listed = [&](std::size_t shown) { return max_listed == 0 || shown < max_listed; };
   std::size_t shown = 0;
   if (flagged > 0) text << "\nflagged (parameter: change, relative change, z):\n";
@@ -292,6 +305,10 @@ std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t ma
            << Percent(d.relative) << ", z " << std::fixed << std::setprecision(1) << d.z << ")";
       text << separator << name << " " << part.str();
       separator = ", ";
+    }
+    // A diagnosed joint's drift may be an effect its fit lacks rather than wear.
+    if (row.missing_effect && !row.missing_effect->empty()) {
+      text << "; missing effect " << *row.missing_effect;
     }
     text << '\n';
   }

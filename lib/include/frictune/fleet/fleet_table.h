@@ -48,9 +48,10 @@ nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions
 // and `moved` (the flagged parameters and their relative change).
 std::string FormatFleetCsv(const std::vector<FleetRow>& rows);
 
-// The terminal summary: counts, then each flagged joint with the parameters that moved,
-// by how much and how significantly, then each failed joint with its reason (up to
-// `max_listed` of each, 0 = all).
+// The terminal summary: counts (and, for diagnosed joints, how many lack each effect,
+// "none" for those that lack none), then each flagged joint with the parameters that moved,
+// by how much and how significantly (and its missing effect where diagnosed), then each
+// failed joint with its reason (up to `max_listed` of each, 0 = all).
 std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t max_listed);
 
 }  // namespace frictune
