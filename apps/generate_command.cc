@@ -195,11 +195,11 @@ int RunGenerate(GenerateOptions options) {
     }
     nlohmann::json json = {{"output", options.output_path},
                                  {"rows", data.size()},
-                                 {"model", ModelToJson(truth.model)},
                                  {"params", params_json},
                                  {"noise", options.noise_sd},
                                  {"motion", motion_json},
                                  {"column", options.column}};
+    WriteModelJson(truth.model, &json);
     if (noisy) json["seed"] = options.seed;
     WriteFileAtomically(options.json_path, json.dump(2) + "\n");
   }

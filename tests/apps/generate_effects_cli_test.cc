@@ -99,7 +99,8 @@ TEST(GenerateEffectsCli, WritesTheColumnsTheEffectsNeedAndRecordsTheModel) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(Header(csv), "speed,torque,position,temperature");
   const nlohmann::json json = ReadJson(json_path);
-  EXPECT_EQ(json["model"], (nlohmann::json{"quadratic-viscous", "position-ripple:harmonics=3"}));
+  EXPECT_EQ(json["model"], (nlohmann::json{"quadratic-viscous", "position-ripple"}));
+  EXPECT_EQ(json["effect_options"]["position-ripple"]["harmonics"], 3);
   EXPECT_EQ(json["params"]["ripple_a1"], 0.3);
   EXPECT_TRUE(json["params"].contains("ripple_b3"));
   EXPECT_GT(json["params"]["cq_pos"].get<double>(), 0.0);  // the default drag

@@ -72,9 +72,23 @@ TEST(FitJson, ModelAndParametersRoundTripFromAnIdentifyObjectOrAPlainOne) {
   const FrictionModel model(ParseEffectList("position-ripple:harmonics=3,quadratic-viscous"));
   const Fit fit = Table2Fit(model);
   const nlohmann::json json = FitToJson(fit);
-  EXPECT_EQ(json.at("model"), nlohmann::json({"quadratic-viscous", "position-ripple:harmonics=3"}));
+  // "model" is the list of effect names the contract promises; options stand apart.
+  EXPECT_EQ(json.at("model"), nlohmann::json({"quadratic-viscous", "position-ripple"}));
+  EXPECT_EQ(json.at("effect_options"), nlohmann::json({{"position-ripple", {{"harmonics", 3}}}}));
   const ParameterizedModel read = ParameterizedModelFromJson(json, "fit.json");
   EXPECT_TRUE(read.model == model);
+  // A file written with the options in the entry itself reads the same.
+  nlohmann::json inline_options = json;
+  inline_options.erase("effect_options");
+  inline_options["model"] = {"quadratic-viscous", "position-ripple:harmonics=3"};
+  EXPECT_TRUE(ParameterizedModelFromJson(inline_options, "old.json").model == model);
+  // Options of an effect the model lacks, or of the wrong type, name the key.
+  nlohmann::json stray = json;
+  stray["effect_options"]["temperature"] = {{"reference", 40}};
+  EXPECT_THROW(ParameterizedModelFromJson(stray, "stray.json"), std::invalid_argument);
+  nlohmann::json typed = json;
+  typed["effect_options"]["position-ripple"]["harmonics"] = "three";
+  EXPECT_THROW(ParameterizedModelFromJson(typed, "typed.json"), std::invalid_argument);
   EXPECT_EQ(read.params, fit.params);
   EXPECT_TRUE(read.notes.empty());
   // A plain object of names: the effects whose parameters it names.

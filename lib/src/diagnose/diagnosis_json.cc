@@ -12,7 +12,7 @@ nlohmann::json Number(double value) { return std::isfinite(value) ? nlohmann::js
 
 nlohmann::json ScoreToJson(const ModelScore& score) {
   nlohmann::json json;
-  json["model"] = ModelToJson(score.fit.model);
+  WriteModelJson(score.fit.model, &json);
   json["description"] = score.fit.model.Description();
   json["method"] = score.method;
   json["rms"] = score.rms;
@@ -99,11 +99,11 @@ nlohmann::json DiagnosisToJson(const Diagnosis& d) {
   json["skipped"] = d.skipped;
   json["missing_effect"] = d.missing_effect ? nlohmann::json(*d.missing_effect) : nlohmann::json();
   json["indistinguishable"] = d.indistinguishable;
-  json["after"] = {{"model", ModelToJson(d.model_after)},
-                   {"description", d.model_after.Description()},
+  json["after"] = {{"description", d.model_after.Description()},
                    {"rms", d.rms_after},
                    {"held_out_rms", d.held_out_rms_after},
                    {"structure", StructureToJson(d.structure_after)}};
+  WriteModelJson(d.model_after, &json["after"]);
   json["failing_regions"] = nlohmann::json::array();
   for (const Diagnosis::RegionError& r : d.failing_regions) {
     json["failing_regions"].push_back(
@@ -125,7 +125,7 @@ nlohmann::json DiagnosisStepsToJson(const std::vector<Diagnosis>& steps) {
     if (d.missing_effect) json["missing_effects"].push_back(*d.missing_effect);
   }
   if (!steps.empty()) {
-    json["model"] = ModelToJson(steps.back().model_after);
+    WriteModelJson(steps.back().model_after, &json);
     json["remaining_structure"] = steps.back().remaining_structure;
   }
   return json;

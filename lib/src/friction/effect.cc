@@ -120,15 +120,25 @@ std::vector<Effect> ParseEffectList(const std::string& list) {
   return effects;
 }
 
-std::string EffectSpecification(const Effect& effect) {
-  std::string text = InfoOf(effect.kind).name;
+std::vector<std::pair<std::string, double>> EffectOptions(const Effect& effect) {
+  std::vector<std::pair<std::string, double>> options;
   if (effect.kind == EffectKind::kPositionRipple && effect.harmonics != Effect{}.harmonics) {
-    text += ":harmonics=" + std::to_string(effect.harmonics);
+    options.emplace_back("harmonics", effect.harmonics);
   }
   if (effect.kind == EffectKind::kTemperature && std::isfinite(effect.reference_temperature)) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.10g", effect.reference_temperature);
-    text += std::string(":reference=") + value;
+    options.emplace_back("reference", effect.reference_temperature);
+  }
+  return options;
+}
+
+std::string EffectSpecification(const Effect& effect) {
+  std::string text = InfoOf(effect.kind).name;
+  char separator = ':';
+  for (const auto& [name, value] : EffectOptions(effect)) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.10g", value);
+    text += separator + name + "=" + number;
+    separator = ',';
   }
   return text;
 }

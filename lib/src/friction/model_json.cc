@@ -1,32 +1,73 @@
 #include "frictune/friction/model_json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 namespace frictune {
 
-nlohmann::json ModelToJson(const FrictionModel& model) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Effect& effect : model.effects()) list.push_back(EffectSpecification(effect));
-  return list;
+void WriteModelJson(const FrictionModel& model, nlohmann::json* object) {
+  nlohmann::json names = nlohmann::json::array();
+  nlohmann::json options = nlohmann::json::object();
+  for (const Effect& effect : model.effects()) {
+    const std::string name = InfoOf(effect.kind).name;
+    names.push_back(name);
+    for (const auto& [option, value] : EffectOptions(effect)) options[name][option] = value;
+  }
+  (*object)["model"] = names;
+  if (!options.empty()) (*object)["effect_options"] = options;
 }
 
-FrictionModel ModelFromJson(const nlohmann::json& list, const std::string& source) {
+FrictionModel ReadModelJson(const nlohmann::json& object, const std::string& source) {
+  const nlohmann::json& list = object.at("model");
   if (!list.is_array()) {
     throw std::invalid_argument(source + ": \"model\" must be a list of effect names, while " +
                                 list.dump() + " was given");
   }
+  const nlohmann::json none = nlohmann::json::object();
+  const nlohmann::json& options = object.contains("effect_options") ? object.at("effect_options") : none;
+  if (!options.is_object()) {
+    throw std::invalid_argument(source + ": \"effect_options\" must be an object of effect names, while " +
+                                options.dump() + " was given");
+  }
   std::vector<Effect> effects;
+  std::vector<std::string> names;
   for (const auto& entry : list) {
     if (!entry.is_string()) {
       throw std::invalid_argument(source + ": \"model\" entry " + entry.dump() +
                                   " is not an effect name");
     }
+    std::string specification = entry.get<std::string>();
+    const std::string name = specification.substr(0, specification.find(':'));
+    if (options.contains(name)) {
+      const nlohmann::json& given = options.at(name);
+      if (!given.is_object()) {
+        throw std::invalid_argument(source + ": effect_options." + name + " must be an object, while " +
+                                    given.dump() + " was given");
+      }
+      for (const auto& [key, value] : given.items()) {
+        if (!value.is_number()) {
+          throw std::invalid_argument(source + ": effect_options." + name + "." + key +
+                                      " must be a number, while " + value.dump() + " was given");
+        }
+        char number[32];
+        std::snprintf(number, sizeof number, "%.17g", value.get<double>());
+        specification += (specification.find(':') == std::string::npos ? ":" : ",") + key + "=" + number;
+      }
+    }
     try {
-      effects.push_back(ParseEffect(entry.get<std::string>()));
+      effects.push_back(ParseEffect(specification));
     } catch (const std::invalid_argument& error) {
       throw std::invalid_argument(source + ": " + error.what());
+    }
+    names.push_back(name);
+  }
+  for (const auto& [name, given] : options.items()) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw std::invalid_argument(source + ": effect_options names " + name +
+                                  ", which is not in \"model\"");
     }
   }
   try {
@@ -45,7 +86,7 @@ ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
   }
   ParameterizedModel result;
   if (is_fit && json.contains("model")) {
-    result.model = ModelFromJson(json.at("model"), source);
+    result.model = ReadModelJson(json, source);
   } else if (!is_fit) {
     // A plain object: the effects whose parameters it names.
     std::vector<Effect> effects;

@@ -62,7 +62,7 @@ nlohmann::json FitToJson(const Fit& fit) {
     bounds[name] = {fit.bounds.lower.at(i), fit.bounds.upper.at(i)};
   }
   nlohmann::json json = {
-      {"method", fit.method},      {"model", ModelToJson(fit.model)},
+      {"method", fit.method},
       {"params", params},          {"cost", fit.cost},
       {"rms", fit.rms},            {"evaluations", fit.evaluations},
       {"seconds", fit.seconds},    {"units", units},
@@ -70,6 +70,7 @@ nlohmann::json FitToJson(const Fit& fit) {
       {"iterations", fit.iterations}, {"termination", fit.termination},
       {"notes", fit.notes},        {"stages", StagesToJson(fit.stages)},
   };
+  WriteModelJson(fit.model, &json);
   if (fit.uncertainty) json["uncertainty"] = UncertaintyToJson(*fit.uncertainty, fit.layout);
   return json;
 }

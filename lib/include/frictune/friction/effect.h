@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace frictune {
@@ -48,7 +49,11 @@ const EffectInfo& InfoOf(EffectKind kind);
 Effect ParseEffect(const std::string& specification);
 // "a,b,c" -> effects. Throws as ParseEffect, and for a repeated effect.
 std::vector<Effect> ParseEffectList(const std::string& list);
-// The specification ParseEffect reads back, with every option that differs from default.
+// The effect's options that differ from their defaults, as ParseEffect names them:
+// ("harmonics", K) for a ripple of K != 2, ("reference", T0) for a temperature effect
+// whose reference is set.
+std::vector<std::pair<std::string, double>> EffectOptions(const Effect& effect);
+// The specification ParseEffect reads back, "NAME[:option=value,...]" with EffectOptions.
 std::string EffectSpecification(const Effect& effect);
 
 }  // namespace frictune

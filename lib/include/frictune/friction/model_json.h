@@ -17,11 +17,15 @@ struct ParameterizedModel {
   std::vector<std::string> notes;      // what was assumed while reading, one sentence each
 };
 
-// The model as the fit JSON's "model": the effect specifications in order
-// (EffectSpecification, e.g. "position-ripple:harmonics=3"); empty for the base model.
-nlohmann::json ModelToJson(const FrictionModel& model);
-// Reads that list back; throws std::invalid_argument naming `source` and the bad entry.
-FrictionModel ModelFromJson(const nlohmann::json& list, const std::string& source);
+// Writes the model into a JSON object as the fit JSON holds it: "model", the effect names
+// in order (empty for the base model), and, when an effect has an option away from its
+// default, "effect_options": effect name -> {option: value}, e.g.
+// {"position-ripple": {"harmonics": 3}, "temperature": {"reference": 40}}.
+void WriteModelJson(const FrictionModel& model, nlohmann::json* object);
+// Reads them back from `object` ("effect_options" may be absent; a "model" entry may also
+// be a specification with its options, "position-ripple:harmonics=3"). Throws
+// std::invalid_argument naming `source` and the bad entry.
+FrictionModel ReadModelJson(const nlohmann::json& object, const std::string& source);
 
 // Reads a model and its parameters from an identify JSON object (its "model" and
 // "params") or from a plain object of name -> value (the base model, or the base model
