@@ -193,6 +193,8 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       identify_only.push_back(fit[i]);
     }
   }
+  command->get_option("--seed")->description(
+      "Random seed: identify's GA and stochastic NLopt algorithms, diagnose's permutation tests");
   // The thread count of the GA never changes a result, so it is not part of the input.
   command->get_option("--threads")->configurable(false);
   command->callback([options, command, runner, identify_only, diagnose_only] {
