@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ios>
+#include <vector>
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/identify/separable_identifier.h"
@@ -64,6 +66,50 @@ TEST(GeneticIdentifier, ThePapersGaReachesTheTable2BasinLessOften) {
   RecordProperty("table2_optimum_of_10", successes.optimum);
   EXPECT_EQ(successes.basin, 0);
   EXPECT_EQ(successes.optimum, 0);
+}
+
+// The GA's random stream and its arithmetic on J_e are part of its contract: the
+// identification results in docs/ come from them. These are the exact results of seed 1
+// on the Table 2 sweep, frictune's GA and the paper's, as recorded; a change to the
+// search (a draw added, moved or reordered, J_e summed in another order) fails here,
+// one that only makes it faster passes. The bits depend on the instruction set (FMA
+// contraction and Eigen's packet width under -march=native) and the optimiser, so the
+// check runs where they were recorded: the optimised x86-64 build with AVX-512.
+#if defined(__x86_64__) && defined(__AVX512F__) && !defined(FRICTUNE_SANITIZED)
+constexpr bool kRecordedBuild = true;
+#else
+constexpr bool kRecordedBuild = false;
+#endif
+
+void ExpectRecordedFit(const Fit& fit, double cost, const std::vector<double>& params,
+                       std::int64_t evaluations, double history_sum) {
+  double sum = 0.0;
+  for (double c : fit.cost_history) sum += c;
+  EXPECT_EQ(fit.cost, cost) << std::hexfloat << fit.cost;
+  ASSERT_EQ(fit.params.size(), params.size());
+  for (std::size_t j = 0; j < params.size(); ++j) {
+    EXPECT_EQ(fit.params[j], params[j]) << fit.layout[j].name << " = " << std::hexfloat
+                                        << fit.params[j];
+  }
+  EXPECT_EQ(fit.evaluations, evaluations);
+  EXPECT_EQ(sum, history_sum) << std::hexfloat << sum;
+}
+
+TEST(GeneticIdentifier, SeedOneGivesTheRecordedTable2Fits) {
+  if (!kRecordedBuild) GTEST_SKIP() << "the recorded bits are those of the optimised AVX-512 build";
+  const Measurements data = ReadMeasurementsCsv(testing::Table2SweepPath(), Drive{}, nullptr);
+  ExpectRecordedFit(IdentifyWithGa(data, 1), 0x1.29fc6f9e5c8e8p-6,
+                    {0x1.ceb08e40aa7ecp+2, 0x1.817c05c75fa5dp+2, 0x1.7aee63b03dad9p-2,
+                     0x1.e792dec83175p-1, 0x1.0df97fe609a2ap-2, 0x1.8dcc05c81795bp+2,
+                     0x1.45e046145b1cfp+0, 0x1.cf12419e2412p+0},
+                    2095486, 0x1.46034d5cd786ep+10);
+  ExpectRecordedFit(IdentifyWithGa(data, 1, GeneticAlgorithm::Paper(),
+                                   GeneticIdentifier::SearchScales::kLinear),
+                    0x1.ab856440aef9fp-1,
+                    {0x1.b9ddee4183a59p-9, 0x1.8a4b90ac6d1ap+2, 0x1.e353300d9ca55p+1,
+                     0x1.20b3e8b7e4f0ap+1, 0x1.326c6a0739257p-1, 0x1.8ef899c3a26bdp+2,
+                     0x1.3c3b07e7ea367p+0, 0x1.b7bba086ecc58p+0},
+                    808699, 0x1.3c009579cddd2p+13);
 }
 
 TEST(GeneticIdentifier, RecoversEveryParameterWithinTwoPercentWithoutNoise) {

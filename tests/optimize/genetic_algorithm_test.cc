@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <ios>
+#include <vector>
 
 namespace frictune {
 namespace {
@@ -88,6 +90,60 @@ TEST(GeneticAlgorithm, CountsSplitCostTermsProRata) {
   };
   const MinimizeResult result = GeneticAlgorithm(SmallRun()).Minimize(problem);
   EXPECT_EQ(result.evaluations, (calls.load() + 1) / 3);
+}
+
+// The random stream and the arithmetic on the costs are part of the GA's contract: the
+// identification and tuning results in docs/ come from them. The values below were
+// recorded from runs on the split sphere, with frictune's defaults (islands, decade
+// steps, migrations) and with the paper's GA, so that a change to the search (a draw
+// added, moved or reordered, a cost summed in another order) fails here, while one that
+// only makes the GA faster passes. The bits depend on the instruction set
+// (-march=native fuses a * b + c into one rounding with FMA) and the optimiser, so the
+// check runs where they were recorded: the optimised x86-64 build with FMA.
+#if defined(__x86_64__) && defined(__FMA__) && !defined(FRICTUNE_SANITIZED)
+constexpr bool kRecordedBuild = true;
+#else
+constexpr bool kRecordedBuild = false;
+#endif
+
+struct RecordedRun {
+  double cost;
+  std::vector<double> x;
+  std::int64_t evaluations;
+  double history_sum;  // sum of best_cost_history in order: the whole run's trajectory
+};
+
+void ExpectRecordedRun(const MinimizeResult& result, const RecordedRun& recorded) {
+  double history_sum = 0.0;
+  for (double cost : result.best_cost_history) history_sum += cost;
+  EXPECT_EQ(result.cost, recorded.cost) << std::hexfloat << result.cost;
+  ASSERT_EQ(result.x.size(), recorded.x.size());
+  for (std::size_t j = 0; j < result.x.size(); ++j) {
+    EXPECT_EQ(result.x[j], recorded.x[j]) << "x[" << j << "] = " << std::hexfloat << result.x[j];
+  }
+  EXPECT_EQ(result.evaluations, recorded.evaluations);
+  EXPECT_EQ(history_sum, recorded.history_sum) << std::hexfloat << history_sum;
+}
+
+TEST(GeneticAlgorithm, ASeedGivesTheRecordedSearch) {
+  if (!kRecordedBuild) GTEST_SKIP() << "the recorded bits are those of the optimised x86-64 FMA build";
+  GeneticAlgorithm::Options options = SmallRun();
+  options.migration_interval = 50;
+  options.threads = 2;
+  ExpectRecordedRun(GeneticAlgorithm(options).Minimize(SplitShiftedSphere()),
+                    {0x1.74a9350a8f3afp-48,
+                     {0x1.fffffe18af075p-1, -0x1.fffffffa2c616p+0, 0x1.fffffd0913272p-2},
+                     1204,
+                     0x1.6154feb017b7ap+1});
+  GeneticAlgorithm::Options paper = GeneticAlgorithm::Paper();
+  paper.population = 60;
+  paper.generations = 400;
+  paper.seed = 7;
+  ExpectRecordedRun(GeneticAlgorithm(paper).Minimize(SplitShiftedSphere()),
+                    {0x1.e0bd66e0cd9dp-15,
+                     {0x1.01ad0d676d2dp+0, -0x1.ff3c676d29facp+0, 0x1.fd96f9495af8p-2},
+                     1252,
+                     0x1.00b5e5553e712p+3});
 }
 
 TEST(GeneticAlgorithm, RejectsAGroupingThatDoesNotFit) {
