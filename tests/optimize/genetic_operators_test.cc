@@ -226,8 +226,10 @@ MutationCount CountMutations(double p_m, GeneticAlgorithm::MutationStep step) {
   std::int64_t small = 0;
   for (int call = 0; call < calls; ++call) {
     Population population(size, d, 2);
-    std::fill(population.genes.begin(), population.genes.end(), 0.5);
-    std::fill(population.terms.begin(), population.terms.end(), 1.0);
+    for (int i = 0; i < size; ++i) {
+      std::fill_n(population.Genes(i), d, 0.5);
+      std::fill_n(population.Terms(i), 2, 1.0);
+    }
     Mutate(p_m, step, lower.data(), upper.data(), block_of.data(), rng, &population);
     for (int j = 0; j < d; ++j) EXPECT_EQ(population.Genes(0)[j], 0.5);
     for (int i = 1; i < size; ++i) {

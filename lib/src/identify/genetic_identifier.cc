@@ -45,9 +45,21 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
   // parent's branch term when it inherits that branch's genes unchanged.
   if (objective.Blocks() > 1) {
     box.block_of = layout.CostBlocks();
-    box.block_cost = [&objective, &decode](int branch, const double* z) {
+    // A term reads only its own branch's parameters, so it decodes only those: branch
+    // b's layout is the model's with every other branch's parameters on the linear
+    // scale, which keeps them at their search coordinates (never read) at no exp each.
+    std::vector<ParameterLayout> branch_layouts;
+    for (int branch = 0; branch < objective.Blocks(); ++branch) {
+      std::vector<ParameterSpec> specs = layout.specs();
+      for (int j = 0; j < layout.size(); ++j) {
+        if (!layout_scales || box.block_of[j] != branch) specs[j].scale = SearchScale::kLinear;
+      }
+      branch_layouts.emplace_back(std::move(specs));
+    }
+    box.block_cost = [&objective, branch_layouts = std::move(branch_layouts)](
+                         int branch, const double* z) {
       std::array<double, kMaxParameters> p;
-      decode(z, p.data());
+      branch_layouts[branch].FromSearch(z, p.data());
       return objective.BlockCost(branch, p.data());
     };
   }

@@ -47,6 +47,10 @@ struct Island {
   };
   std::vector<Improvement> improvements;
   std::int64_t term_evaluations = 0;
+  struct Term {
+    int individual, block;
+  };
+  std::vector<Term> unknown;   // scratch: the terms to evaluate this generation
   std::exception_ptr failure;  // the cost function's exception, which stopped the island
 };
 
@@ -106,6 +110,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     island.rng.seed(seed);
     island.population = internal::Population(size, d, blocks);
     island.offspring = internal::Population(size, d, blocks);
+    island.unknown.resize(static_cast<std::size_t>(size) * blocks);
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < d; ++j) {
         island.population.Genes(i)[j] =
@@ -118,22 +123,32 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   // function threw.
   auto evaluate = [&](Island& island) {
     internal::Population& population = island.population;
+    // First the list of unknown terms, gathered without a branch per term: which ones
+    // they are is as random as the crossovers and mutations that made them.
+    int count = 0;
     for (int i = 0; i < population.size; ++i) {
-      double* terms = population.Terms(i);
-      double sum = 0.0;
+      const double* terms = population.Terms(i);
       for (int b = 0; b < blocks; ++b) {
-        if (std::isnan(terms[b])) {
-          try {
-            const double value = term_cost(b, population.Genes(i));
-            terms[b] = std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
-          } catch (...) {
-            island.failure = std::current_exception();
-            return false;
-          }
-          ++island.term_evaluations;
-        }
-        sum += terms[b];
+        island.unknown[count] = {i, b};
+        count += std::isnan(terms[b]);
       }
+    }
+    for (int n = 0; n < count; ++n) {
+      const auto [i, b] = island.unknown[n];
+      try {
+        const double value = term_cost(b, population.Genes(i));
+        population.Terms(i)[b] =
+            std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
+      } catch (...) {
+        island.failure = std::current_exception();
+        return false;
+      }
+    }
+    island.term_evaluations += count;
+    for (int i = 0; i < population.size; ++i) {
+      const double* terms = population.Terms(i);
+      double sum = 0.0;
+      for (int b = 0; b < blocks; ++b) sum += terms[b];
       population.costs[i] = std::isfinite(sum) ? sum : std::numeric_limits<double>::infinity();
     }
     return true;

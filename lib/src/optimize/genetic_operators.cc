@@ -18,9 +18,11 @@ Population::Population(int size, int dimension, int blocks)
     : size(size),
       dimension(dimension),
       blocks(blocks),
-      genes(static_cast<std::size_t>(size) * dimension),
-      terms(static_cast<std::size_t>(size) * blocks, kUnknown),
-      costs(size, std::numeric_limits<double>::infinity()) {}
+      stride((dimension + blocks + kChunk - 1) / kChunk * kChunk),
+      rows(static_cast<std::size_t>(size) * stride, 0.0),
+      costs(size, std::numeric_limits<double>::infinity()) {
+  for (int i = 0; i < size; ++i) std::fill_n(Terms(i), blocks, kUnknown);
+}
 
 int Population::Best() const {
   return static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
@@ -31,8 +33,13 @@ int Population::Worst() const {
 }
 
 void Population::CopyFrom(const Population& source, int from, int to) {
-  std::copy_n(source.Genes(from), dimension, Genes(to));
-  std::copy_n(source.Terms(from), blocks, Terms(to));
+  const double* row = source.Genes(from);
+  double* copy = Genes(to);
+  // Chunks of a size known at compile time, which the compiler turns into vector moves;
+  // one copy of the whole row would call memmove, which costs more than the row.
+  for (int c = 0; c < stride; c += kChunk) {
+    std::memcpy(copy + c, row + c, kChunk * sizeof(double));
+  }
   costs[to] = source.costs[from];
 }
 
@@ -62,11 +69,12 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
   }
   const double spacing = total / count;
   double pointer = UnitDraw(rng) * spacing;
-  parents->clear();
+  parents->resize(count);
+  int* chosen = parents->data();
   int i = 0;
   for (int k = 0; k < count; ++k) {
     while (i < size - 1 && cumulative[i] <= pointer) ++i;
-    parents->push_back(i);
+    chosen[k] = i;
     pointer += spacing;
   }
   // Fisher-Yates.
@@ -155,19 +163,20 @@ void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower
   const int d = population->dimension;
   const std::int64_t genes = static_cast<std::int64_t>(population->size - 1) * d;
   const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
-  double* first = population->Genes(1);
   for (std::int64_t g = -1;;) {
     g += 1 + static_cast<std::int64_t>(std::floor(std::log1p(-UnitDraw(rng)) / log_keep));
     if (g >= genes) break;
+    const int i = 1 + static_cast<int>(g / d);
     const int j = static_cast<int>(g % d);
-    population->Terms(1 + static_cast<int>(g / d))[block_of[j]] = kUnknown;
+    double* x = population->Genes(i);
+    population->Terms(i)[block_of[j]] = kUnknown;
     // One 64-bit draw gives the decade (top three bits) and the step in [-1, 1) (53 low
     // bits).
     const std::uint64_t draw = rng();
     const double uniform = static_cast<double>(draw & ((1ull << 53) - 1)) * 0x1p-52 - 1.0;
     const double scale =
         step == GeneticAlgorithm::MutationStep::kDecades ? kStepScales[draw >> 61] : 1.0;
-    first[g] = MutateGene(first[g], lower[j], upper[j], scale, uniform);
+    x[j] = MutateGene(x[j], lower[j], upper[j], scale, uniform);
   }
 }
 

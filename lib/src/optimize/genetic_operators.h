@@ -40,25 +40,26 @@ inline double MutationProbability(const GeneticAlgorithm::Options& options, int 
 }
 
 // One subpopulation: `size` individuals of `dimension` genes, the cost terms of each
-// (`blocks` per individual, NaN until evaluated) and their sum, its cost.
+// (`blocks` per individual, NaN until evaluated) and their sum, its cost. An
+// individual's genes and terms lie in one row, padded to whole chunks of kChunk values,
+// so that copying an individual is a few vector moves rather than a library call.
 struct Population {
+  static constexpr int kChunk = 4;
   int size = 0;
   int dimension = 0;
   int blocks = 1;
-  std::vector<double> genes;  // size x dimension, row by row
-  std::vector<double> terms;  // size x blocks
+  int stride = 0;             // values per row: dimension genes, blocks terms, padding
+  std::vector<double> rows;   // size x stride
   std::vector<double> costs;  // size
 
   Population() = default;
   Population(int size, int dimension, int blocks);
-  double* Genes(int i) { return genes.data() + static_cast<std::size_t>(i) * dimension; }
+  double* Genes(int i) { return rows.data() + static_cast<std::size_t>(i) * stride; }
   const double* Genes(int i) const {
-    return genes.data() + static_cast<std::size_t>(i) * dimension;
+    return rows.data() + static_cast<std::size_t>(i) * stride;
   }
-  double* Terms(int i) { return terms.data() + static_cast<std::size_t>(i) * blocks; }
-  const double* Terms(int i) const {
-    return terms.data() + static_cast<std::size_t>(i) * blocks;
-  }
+  double* Terms(int i) { return Genes(i) + dimension; }
+  const double* Terms(int i) const { return Genes(i) + dimension; }
   int Best() const;   // index of the lowest cost, the first of equals
   int Worst() const;  // index of the highest cost, the first of equals
   // Copies individual `from` of `source` (genes, terms, cost) into slot `to`.
