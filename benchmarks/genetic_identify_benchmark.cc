@@ -1,6 +1,7 @@
 // The genetic-algorithm identifier on the 100-sample Table 2 sweep, on 1 and 2 threads
-// and the default, beside the floor of the same number of bare cost evaluations and
-// pagmo2's sga on the same problem.
+// and the default, beside the floor of the same number of bare cost evaluations, the
+// GA on the base model written out by hand (and all three interleaved run by run,
+// BM_GaInterleaved) and pagmo2's sga on the same problem.
 //
 //   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
 //
@@ -9,7 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -100,6 +103,18 @@ Fit RunGa(Variant variant, int threads, std::uint64_t seed) {
 
 constexpr int kSeeds = 10;  // seeds 1-10, one per iteration
 
+// J_e at `evaluations` points, a population's worth of random ones in turn: the bare
+// cost of that many evaluations.
+double BareCosts(std::int64_t evaluations) {
+  const ModelObjective& objective = Table2Objective();
+  static const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
+  double sum = 0.0;
+  for (std::int64_t i = 0; i < evaluations; ++i) {
+    sum += objective.Cost(points[i % kPopulation].data());
+  }
+  return sum;
+}
+
 // The floor: as many bare J_e evaluations as the GA makes over seeds 1-10 (its
 // `evaluations`, a branch term counting one half), divided by 10: the time of one run
 // if the GA cost nothing but its evaluations.
@@ -112,15 +127,7 @@ void BM_CostFloor(benchmark::State& state) {
     }
   }
   const std::int64_t evaluations = counts[variant] / kSeeds;
-  const ModelObjective& objective = Table2Objective();
-  const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
-  for (auto _ : state) {
-    double sum = 0.0;
-    for (std::int64_t i = 0; i < evaluations; ++i) {
-      sum += objective.Cost(points[i % kPopulation].data());
-    }
-    benchmark::DoNotOptimize(sum);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(BareCosts(evaluations));
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
 BENCHMARK(BM_CostFloor)->ArgName("paper")->Arg(kFrictune)->Arg(kPaper)
@@ -152,7 +159,7 @@ BENCHMARK(BM_Ga)->ArgNames({"paper", "threads"})
 // The same GA on the base model written out by hand, as frictune did before the
 // composable model: the vectorised branch terms called directly, ln vs decoded inline.
 // BM_Ga/paper:0/threads:1 over this is what the model's layout and dispatch cost the GA.
-void BM_PaperGaBasePath(benchmark::State& state) {
+BoxProblem BasePathBox() {
   const ModelObjective& objective = Table2Objective();
   BoxProblem box;
   box.lower = Table2Bounds().lower;
@@ -166,17 +173,22 @@ void BM_PaperGaBasePath(benchmark::State& state) {
     x[StribeckParameters::kVsPos] = std::exp(z[StribeckParameters::kVsPos]);
     x[StribeckParameters::kVsNeg] = std::exp(z[StribeckParameters::kVsNeg]);
   };
-  box.cost = [&](const double* z) {
+  box.cost = [&objective, decode](const double* z) {
     double x[StribeckParameters::kSize];
     decode(z, x);
     return objective.Cost(x);
   };
   box.block_of = {0, 0, 0, 0, 1, 1, 1, 1};
-  box.block_cost = [&](int branch, const double* z) {
+  box.block_cost = [&objective, decode](int branch, const double* z) {
     double x[StribeckParameters::kSize];
     decode(z, x);
     return objective.BlockCost(branch, x);
   };
+  return box;
+}
+
+void BM_PaperGaBasePath(benchmark::State& state) {
+  const BoxProblem box = BasePathBox();
   std::uint64_t seed = 1;
   double global = 0.0;
   for (auto _ : state) {
@@ -188,6 +200,62 @@ void BM_PaperGaBasePath(benchmark::State& state) {
   state.counters["global_share"] = global / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PaperGaBasePath)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+// Wall and thread CPU time, in seconds.
+struct Times {
+  double wall = 0.0, cpu = 0.0;
+  static Times Now() {
+    timespec cpu;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count(),
+            static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec)};
+  }
+  Times operator-(const Times& start) const { return {wall - start.wall, cpu - start.cpu}; }
+  Times& operator+=(const Times& more) {
+    wall += more.wall;
+    cpu += more.cpu;
+    return *this;
+  }
+};
+
+// The GA on one thread, the hand-written base-model path and the floor interleaved,
+// seed by seed: run s of the GA, run s of the base path, then as many bare J_e
+// evaluations as run s of the GA made. On a shared machine whose load changes from one
+// second to the next, these ratios are fairer than those of benchmarks run a minute
+// apart. All three run on the calling thread, so its CPU time is theirs. Time is the
+// GA's; counters per run in ms, and the ratios on wall and CPU time.
+void BM_GaInterleaved(benchmark::State& state) {
+  const BoxProblem base_path = BasePathBox();
+  Times ga, base, floor;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const Times start = Times::Now();
+    const Fit fit = RunGa(kFrictune, 1, seed);
+    const Times ga_end = Times::Now();
+    GeneticAlgorithm::Options options;
+    options.threads = 1;
+    options.seed = seed++;
+    benchmark::DoNotOptimize(GeneticAlgorithm(options).Minimize(base_path));
+    const Times base_end = Times::Now();
+    benchmark::DoNotOptimize(BareCosts(fit.evaluations));
+    const Times floor_end = Times::Now();
+    ga += ga_end - start;
+    base += base_end - ga_end;
+    floor += floor_end - base_end;
+    state.SetIterationTime((ga_end - start).wall);
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["ga_ms"] = 1e3 * ga.wall / runs;
+  state.counters["base_ms"] = 1e3 * base.wall / runs;
+  state.counters["floor_ms"] = 1e3 * floor.wall / runs;
+  state.counters["ga/floor"] = ga.wall / floor.wall;
+  state.counters["ga/base"] = ga.wall / base.wall;
+  state.counters["ga/floor_cpu"] = ga.cpu / floor.cpu;
+  state.counters["ga/base_cpu"] = ga.cpu / base.cpu;
+}
+BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
+    ->Iterations(kSeeds);
 
 #ifdef FRICTUNE_HAVE_PAGMO
 std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {
