@@ -48,13 +48,16 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
   const int size = static_cast<int>(costs.size());
   thread_local std::vector<double> cumulative;  // scratch, kept to spare an allocation
   cumulative.resize(size);
+  // The fitnesses first, a loop without a carried dependency that the compiler turns
+  // into vector divisions, then their running sum in order.
+  double* sums = cumulative.data();
+  for (int i = 0; i < size; ++i) sums[i] = Fitness(costs[i]);
   bool any_infinite = false;
   double total = 0.0;
   for (int i = 0; i < size; ++i) {
-    const double f = Fitness(costs[i]);
-    any_infinite |= std::isinf(f);
-    total += f;
-    cumulative[i] = total;
+    any_infinite |= std::isinf(sums[i]);
+    total += sums[i];
+    sums[i] = total;
   }
   if (any_infinite) {  // zero costs share everything
     total = 0.0;
