@@ -53,17 +53,30 @@ inline SyntheticMotion Sweep(std::vector<double> loads = {0.0}, std::vector<std:
   return motion;
 }
 
+// A time-ordered log of `kind` with a time column and `columns`.
+inline SyntheticMotion TimedLog(SyntheticMotion::Kind kind, double peak_speed, double frequency,
+                                double sample_time, double duration, std::vector<std::string> columns) {
+  SyntheticMotion motion;
+  motion.kind = kind;
+  motion.peak_speed = peak_speed;
+  motion.frequency = frequency;
+  motion.sample_time = sample_time;
+  motion.duration = duration;
+  motion.columns = std::move(columns);
+  return motion;
+}
+
 // A time-ordered log: a speed sinusoid of 2 rad/s peak at 0.2 Hz, sampled at 100 Hz for
 // `duration` seconds (position sweeps 0 to 3.2 rad), with time and position columns.
 inline SyntheticMotion SinusoidLog(double duration = 10.0) {
-  SyntheticMotion motion;
-  motion.kind = SyntheticMotion::Kind::kSinusoid;
-  motion.peak_speed = 2.0;
-  motion.frequency = 0.2;
-  motion.sample_time = 0.01;
-  motion.duration = duration;
-  motion.columns = {"time", "position"};
-  return motion;
+  return TimedLog(SyntheticMotion::Kind::kSinusoid, 2.0, 0.2, 0.01, duration, {"time", "position"});
+}
+
+// A time-ordered log of speed reversals: a triangle wave of 1 rad/s peak at 0.5 Hz (an
+// acceleration of 2 rad/s^2 through each zero crossing), sampled at 250 Hz for `duration`
+// seconds, with a time column: the motion on which LuGre's presliding and hysteresis show.
+inline SyntheticMotion ReversalLog(double duration = 4.0) {
+  return TimedLog(SyntheticMotion::Kind::kReversals, 1.0, 0.5, 0.004, duration, {"time"});
 }
 
 // Adds `torque(row)` to every row of `data`: a disturbance no library effect models.

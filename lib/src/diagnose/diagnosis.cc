@@ -7,6 +7,7 @@
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/differentiate.h"
+#include "frictune/diagnose/lugre_start.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/identifier.h"
 #include "frictune/identify/separable_identifier.h"
@@ -96,12 +97,25 @@ bool EffectIdentified(const ModelScore& score, const FrictionModel& current, std
   return true;
 }
 
-// Fits the current model. Where the separable solver does not apply (LuGre) Ceres starts
-// from the exact fit of the model without it.
+// Fits a model with LuGre from the best of FindLugreStart's starts; `static_fit` is the
+// fit of the model without LuGre.
+ModelScore ScoreWithLugre(const ModelData& data, const FrictionModel& model, const DataScale& scale,
+                          const Fit& static_fit, const CrossValidationFolds& folds) {
+  const ParameterBounds bounds = DefaultBounds(model, scale);
+  const LugreStart start = FindLugreStart(data, model, scale, bounds, static_fit);
+  ModelScore score = ScoreModel(data, model, bounds, &start.params, folds);
+  score.method = "ceres from the best LuGre start (" + start.method + ", on " + std::to_string(start.rows) +
+                 " rows)";
+  return score;
+}
+
+// Fits the current model. Where the separable solver does not apply (LuGre) the fit
+// starts from the exact fit of the model without it (ScoreWithLugre).
 ModelScore ScoreCurrent(const ModelData& data, const FrictionModel& model, const DataScale& scale,
                         const CrossValidationFolds& folds) {
-  const ParameterBounds bounds = DefaultBounds(model, scale);
-  if (SeparableInapplicability(model).empty()) return ScoreModel(data, model, bounds, nullptr, folds);
+  if (SeparableInapplicability(model).empty()) {
+    return ScoreModel(data, model, DefaultBounds(model, scale), nullptr, folds);
+  }
   std::vector<Effect> static_effects;
   for (const Effect& e : model.effects()) {
     if (e.kind != EffectKind::kLugre) static_effects.push_back(e);
@@ -113,8 +127,7 @@ ModelScore ScoreCurrent(const ModelData& data, const FrictionModel& model, const
   problem.model = base;
   problem.bounds = DefaultBounds(base, scale);
   const Fit seed = SeparableIdentifier(SeparableIdentifier::Options{}).Identify(problem);
-  const std::vector<double> start = SeededStart(model, scale, bounds, seed);
-  return ScoreModel(data, model, bounds, &start, folds);
+  return ScoreWithLugre(data, model, scale, seed, folds);
 }
 
 // The rows of a binned test's signal inside [low, high] (a branch's rows for speed).
@@ -212,9 +225,13 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
     c.targets = TargetsOf(effect.kind);
     try {
       const ModelData candidate_data = PrepareModelData(data, candidate_model);
-      const ParameterBounds bounds = DefaultBounds(candidate_model, scale);
-      const std::vector<double> start = SeededStart(candidate_model, scale, bounds, result.current.fit);
-      c.score = ScoreModel(candidate_data, candidate_model, bounds, &start, folds);
+      if (effect.kind == EffectKind::kLugre) {
+        c.score = ScoreWithLugre(candidate_data, candidate_model, scale, result.current.fit, folds);
+      } else {
+        const ParameterBounds bounds = DefaultBounds(candidate_model, scale);
+        const std::vector<double> start = SeededStart(candidate_model, scale, bounds, result.current.fit);
+        c.score = ScoreModel(candidate_data, candidate_model, bounds, &start, folds);
+      }
     } catch (const std::invalid_argument& error) {
       result.skipped.push_back(name + ": " + error.what());
       continue;
