@@ -4,7 +4,8 @@
 //   - a 30,000-row time-ordered log with position, temperature and load columns (every
 //     effect applicable, LuGre included), target < 10 s.
 // Both hide a position-independent effect (quadratic drag) so that the named effect's
-// residual tests run as well.
+// residual tests run as well. A third, a 3,000-row log of speed reversals with LuGre
+// hidden, times the search for LuGre's basin when it is there to be found.
 
 #include <benchmark/benchmark.h>
 
@@ -22,6 +23,17 @@ ParameterizedModel HiddenDrag() {
   truth.params.push_back(0.02);
   truth.params.push_back(0.02);
   return truth;
+}
+
+SyntheticMotion Log(SyntheticMotion::Kind kind, double peak_speed, double frequency, double sample_time,
+                    double duration) {
+  SyntheticMotion motion;
+  motion.kind = kind;
+  motion.peak_speed = peak_speed;
+  motion.frequency = frequency;
+  motion.sample_time = sample_time;
+  motion.duration = duration;
+  return motion;
 }
 
 void Run(benchmark::State& state, const Measurements& data) {
@@ -47,12 +59,7 @@ void BM_DiagnoseSweep120(benchmark::State& state) {
 BENCHMARK(BM_DiagnoseSweep120)->Unit(benchmark::kMillisecond);
 
 void BM_DiagnoseLog30000(benchmark::State& state) {
-  SyntheticMotion motion;
-  motion.kind = SyntheticMotion::Kind::kSinusoid;
-  motion.peak_speed = 2.0;
-  motion.frequency = 0.2;
-  motion.sample_time = 0.01;
-  motion.duration = 150.0;
+  SyntheticMotion motion = Log(SyntheticMotion::Kind::kSinusoid, 2.0, 0.2, 0.01, 150.0);
   motion.loads = {0.0, 1.5};
   motion.temperature_start = 25.0;
   motion.temperature_end = 40.0;
@@ -61,6 +68,18 @@ void BM_DiagnoseLog30000(benchmark::State& state) {
   Run(state, data);
 }
 BENCHMARK(BM_DiagnoseLog30000)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_DiagnoseHiddenLugre3000(benchmark::State& state) {
+  ParameterizedModel truth = PaperTable2Model();
+  truth.model = FrictionModel({ParseEffect("lugre")});
+  truth.params.push_back(2000.0);  // sigma0 [N*m/rad]
+  truth.params.push_back(4.0);     // sigma1 [N*m*s/rad]
+  SyntheticMotion motion = Log(SyntheticMotion::Kind::kReversals, 1.0, 0.5, 0.002, 6.0);
+  motion.columns = {"time"};
+  const Measurements data = GenerateMeasurements(truth, motion, 0.02, 1);
+  Run(state, data);
+}
+BENCHMARK(BM_DiagnoseHiddenLugre3000)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace
 }  // namespace frictune

@@ -73,6 +73,30 @@ TEST(LugreStart, ReachesTheHiddenBristlesWhereOneLocalFitDoesNot) {
   EXPECT_NEAR(start.params[s0 + 1], kSigma1, 0.3 * kSigma1);
 }
 
+// On the triangle wave the speed grows at a = 4 * 1 rad/s * 0.5 Hz = 2 rad/s^2 from each
+// zero crossing, so the travel since it is v^2 / (2 a), up to the rectangle rule's error
+// of one sample's travel.
+TEST(TravelSinceReversal, IsTheDistanceSinceTheSpeedChangedSign) {
+  const ModelData data = PrepareModelData(GenerateMeasurements(PaperTable2Model(), ReversalLog(4.0), 0.0, 1),
+                                          FrictionModel());
+  const ReversalTravel travel = TravelSinceReversal(data);
+  int reversals = 0, checked = 0;
+  for (std::size_t i = 1; i < data.size(); ++i) {
+    const double v = data.samples[i].speed, previous = data.samples[i - 1].speed;
+    if ((v > 0.0) != (previous > 0.0)) {
+      ++reversals;
+      EXPECT_EQ(travel.since[i], i);
+      EXPECT_EQ(travel.travel[i], 0.0);
+    } else if (std::abs(v) > std::abs(previous)) {  // accelerating away from the crossing
+      const double step = std::abs(v) * (data.samples[i].time - data.samples[i - 1].time);
+      EXPECT_NEAR(travel.travel[i], v * v / (2.0 * 2.0), step) << "row " << i;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(reversals, 4);  // at 0.5, 1.5, 2.5 and 3.5 s
+  EXPECT_GT(checked, 400);
+}
+
 TEST(LugreStart, IsDeterministicAndRefusesAModelWithoutLugre) {
   const LugreCase c(4.0);
   const LugreStart a = FindLugreStart(c.prepared, c.model, c.scale, c.bounds, c.static_fit, 2);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "frictune/data/csv_reader.h"
+#include "frictune/diagnose/lugre_start.h"
 #include "frictune/identify/ceres_identifier.h"
 #include "frictune/identify/objective.h"
 
@@ -28,6 +29,34 @@ CeresIdentifier::Options RefitOptions() {
   options.gradient_tolerance = 1e-10;
   options.parameter_tolerance = 1e-8;
   return options;
+}
+
+// The training rows of fold `held_out`. With LuGre, across a held-out block the model's
+// bristle state relaxes as if the first speed after it had been held, which is wrong when
+// the speed reversed in or just before the block; the rows whose state is unknown for
+// that reason (a block lies between the last reversal, or the row before it, and the
+// row, and the travel since the reversal is below kBristlesSettle |torque| / sigma0 at
+// `start`'s stiffness) leave the training set too.
+ModelData TrainingRows(const ModelData& data, const CrossValidationFolds& folds, int held_out,
+                       const FrictionModel& model, const std::vector<double>& start) {
+  ModelData training = SubsetRows(data, folds, held_out, false);
+  const int lugre = model.OffsetOf(EffectKind::kLugre);
+  if (lugre < 0) return training;
+  const ReversalTravel travel = TravelSinceReversal(data);
+  std::vector<std::size_t> last_held(data.size());  // 1 + the last held-out row before each row, 0 for none
+  for (std::size_t i = 1; i < data.size(); ++i) {
+    last_held[i] = folds.fold[i - 1] == held_out ? i : last_held[i - 1];
+  }
+  training.samples.clear();
+  training.torque.clear();
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    if (folds.fold[i] == held_out) continue;
+    const bool gap_since_reversal = last_held[i] > 0 && last_held[i] >= travel.since[i];
+    if (gap_since_reversal && travel.travel[i] < kBristlesSettle * std::abs(data.torque[i]) / start[lugre]) continue;
+    training.samples.push_back(data.samples[i]);
+    training.torque.push_back(data.torque[i]);
+  }
+  return training;
 }
 
 }  // namespace
@@ -101,7 +130,7 @@ double HeldOutRms(const ModelData& data, const FrictionModel& model, const Param
   const CeresIdentifier refit(RefitOptions());
   double squares = 0.0;
   for (int f = 0; f < folds.count; ++f) {
-    const ModelData training = SubsetRows(data, folds, f, false);
+    const ModelData training = TrainingRows(data, folds, f, model, start);
     IdentifyProblem problem;
     problem.data = &training;
     problem.model = model;

@@ -17,7 +17,7 @@ namespace {
 constexpr std::size_t kSearchRows = 3000;
 constexpr std::size_t kBlocks = 10;
 // Travel since a reversal, in units of |torque| / sigma0, after which a row counts as settled.
-constexpr double kSettledTravel[] = {6.0, 12.0};
+constexpr double kSettledTravel[] = {kBristlesSettle, 2.0 * kBristlesSettle};
 
 ModelData Rows(const ModelData& data, const std::vector<std::size_t>& rows) {
   ModelData result = data;
@@ -54,6 +54,20 @@ std::vector<std::size_t> Thinned(const std::vector<std::size_t>& rows) {
 }
 
 }  // namespace
+
+ReversalTravel TravelSinceReversal(const ModelData& data) {
+  ReversalTravel result;
+  result.travel.resize(data.size());
+  result.since.resize(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const FrictionSample& s = data.samples[i];
+    const bool reversed = i == 0 || (s.speed > 0.0) != (data.samples[i - 1].speed > 0.0) ||
+                          !(s.time > data.samples[i - 1].time);
+    result.travel[i] = reversed ? 0.0 : result.travel[i - 1] + std::abs(s.speed) * (s.time - data.samples[i - 1].time);
+    result.since[i] = reversed ? i : result.since[i - 1];
+  }
+  return result;
+}
 
 LugreStart FindLugreStart(const ModelData& data, const FrictionModel& model, const DataScale& scale,
                           const ParameterBounds& bounds, const Fit& static_fit, int stiffness_starts) {
@@ -95,16 +109,11 @@ LugreStart FindLugreStart(const ModelData& data, const FrictionModel& model, con
   // 2. The Stribeck curve, from the rows where the bristles have settled.
   const double stiffness = best.params[s0];
   const SeparableIdentifier separable(SeparableIdentifier::Options{});
+  const ReversalTravel travel = TravelSinceReversal(data);
   for (double k : kSettledTravel) {
     std::vector<std::size_t> settled;
-    double travel = 0.0;
     for (std::size_t i = 0; i < data.size(); ++i) {
-      const FrictionSample& s = data.samples[i];
-      // A change of sign, or time that does not advance (the next pass of a log), starts anew.
-      const bool reversed = i == 0 || (s.speed > 0.0) != (data.samples[i - 1].speed > 0.0) ||
-                            !(s.time > data.samples[i - 1].time);
-      travel = reversed ? 0.0 : travel + std::abs(s.speed) * (s.time - data.samples[i - 1].time);
-      if (travel > k * std::abs(data.torque[i]) / stiffness) settled.push_back(i);
+      if (travel.travel[i] > k * std::abs(data.torque[i]) / stiffness) settled.push_back(i);
     }
     const ModelData rows = Rows(data, Thinned(settled));
     IdentifyProblem problem;

@@ -41,7 +41,10 @@ ModelData SubsetRows(const ModelData& data, const CrossValidationFolds& folds, i
 // started from `start` (the model's fit to all rows, so that each refit only moves to the
 // training set's nearby optimum) and its residuals on the fold's rows collected; the
 // model runs over all rows in order so that a dynamic model's state is carried through the
-// held-out blocks.
+// held-out blocks. With LuGre the training set also leaves out the rows after a held-out
+// block whose bristle state the block hides (a reversal in or just before it, and less
+// than kBristlesSettle |torque| / sigma0 of travel since, at `start`'s stiffness;
+// lugre_start.h): across the gap the model would carry a state the data never had.
 double HeldOutRms(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
                   const std::vector<double>& start, const CrossValidationFolds& folds);
 

@@ -10,6 +10,17 @@
 
 namespace frictune {
 
+// Per row of a time-ordered log: the travel [rad] since the speed last changed sign (or
+// time stopped advancing: the next pass of a log), and the row where that happened.
+// LuGre's bristle deflection relaxes to its steady value over a travel of g / sigma0
+// (<= |torque| / sigma0), by e^-6 = 0.25 % after kBristlesSettle times that.
+struct ReversalTravel {
+  std::vector<double> travel;     // [rad]
+  std::vector<std::size_t> since; // the row of the last reversal
+};
+ReversalTravel TravelSinceReversal(const ModelData& data);
+constexpr double kBristlesSettle = 6.0;
+
 // A start for the local fit of a model with LuGre, found by a short deterministic
 // multi-start, since one local fit from the model without LuGre stays in that model's basin.
 struct LugreStart {
