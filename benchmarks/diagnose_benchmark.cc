@@ -13,6 +13,7 @@
 
 #include "frictune/diagnose/diagnosis.h"
 #include "frictune/friction/synthetic.h"
+#include "../tests/diagnose/hidden_effect_data.h"  // the logs of the diagnosis tests
 
 namespace frictune {
 namespace {
@@ -23,17 +24,6 @@ ParameterizedModel HiddenDrag() {
   truth.params.push_back(0.02);
   truth.params.push_back(0.02);
   return truth;
-}
-
-SyntheticMotion Log(SyntheticMotion::Kind kind, double peak_speed, double frequency, double sample_time,
-                    double duration) {
-  SyntheticMotion motion;
-  motion.kind = kind;
-  motion.peak_speed = peak_speed;
-  motion.frequency = frequency;
-  motion.sample_time = sample_time;
-  motion.duration = duration;
-  return motion;
 }
 
 void Run(benchmark::State& state, const Measurements& data) {
@@ -59,23 +49,19 @@ void BM_DiagnoseSweep120(benchmark::State& state) {
 BENCHMARK(BM_DiagnoseSweep120)->Unit(benchmark::kMillisecond);
 
 void BM_DiagnoseLog30000(benchmark::State& state) {
-  SyntheticMotion motion = Log(SyntheticMotion::Kind::kSinusoid, 2.0, 0.2, 0.01, 150.0);
+  SyntheticMotion motion = testing::TimedLog(SyntheticMotion::Kind::kSinusoid, 2.0, 0.2, 0.01, 150.0,
+                                            {"time", "position", "temperature", "load"});
   motion.loads = {0.0, 1.5};
   motion.temperature_start = 25.0;
   motion.temperature_end = 40.0;
-  motion.columns = {"time", "position", "temperature", "load"};
   const Measurements data = GenerateMeasurements(HiddenDrag(), motion, 0.02, 1);
   Run(state, data);
 }
 BENCHMARK(BM_DiagnoseLog30000)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_DiagnoseHiddenLugre3000(benchmark::State& state) {
-  ParameterizedModel truth = PaperTable2Model();
-  truth.model = FrictionModel({ParseEffect("lugre")});
-  truth.params.push_back(2000.0);  // sigma0 [N*m/rad]
-  truth.params.push_back(4.0);     // sigma1 [N*m*s/rad]
-  SyntheticMotion motion = Log(SyntheticMotion::Kind::kReversals, 1.0, 0.5, 0.002, 6.0);
-  motion.columns = {"time"};
+  const ParameterizedModel truth = testing::Truth({ParseEffect("lugre")}, {{"sigma0", 2000.0}, {"sigma1", 4.0}});
+  const SyntheticMotion motion = testing::TimedLog(SyntheticMotion::Kind::kReversals, 1.0, 0.5, 0.002, 6.0, {"time"});
   const Measurements data = GenerateMeasurements(truth, motion, 0.02, 1);
   Run(state, data);
 }
