@@ -39,8 +39,8 @@ struct LugreStart {
 //      settled, with that stiffness: the rows after a travel of more than
 //      k |torque| / sigma0 since the speed's last change of sign (k = 6 and 12; the
 //      deflection relaxes over a travel of g / sigma0 <= |torque| / sigma0, and on
-//      deceleration towards the next reversal its lag grows again, so one k alone misses
-//      in some draws). There the torque is the static curve, whose global fit is exact.
+//      deceleration towards the next reversal its lag grows again, so no single k suits
+//      every log). There the torque is the static curve, whose global fit is exact.
 // The start of lowest J_e wins. On more than 3,000 rows the Ceres runs use 10 contiguous
 // blocks spread along the log (3,000 rows in all: LuGre's state needs contiguous rows, and
 // across a gap it settles), and the settled rows are thinned to 3,000.
