@@ -79,8 +79,9 @@ LugreStart FindLugreStart(const ModelData& data, const FrictionModel& model, con
   }
   const ModelData search = data.size() <= kSearchRows ? data : Rows(data, SearchRows(data.size()));
   const CeresIdentifier ceres(CeresIdentifier::Options{});
-  LugreStart best;
-  best.rows = search.size();
+  // The static fit stands until a start fits better (a fit of non-finite cost never does).
+  const std::vector<double> seeded = SeededStart(model, scale, bounds, static_fit);
+  LugreStart best{seeded, "the fit without lugre", search.size()};
   double best_cost = std::numeric_limits<double>::infinity();
   const auto try_start = [&](std::vector<double> start, const std::string& method) {
     IdentifyProblem problem;
@@ -97,7 +98,6 @@ LugreStart FindLugreStart(const ModelData& data, const FrictionModel& model, con
   };
 
   // 1. The stiffness, from the static fit.
-  const std::vector<double> seeded = SeededStart(model, scale, bounds, static_fit);
   const double low = bounds.lower[s0], high = bounds.upper[s0];
   for (int j = 0; j < stiffness_starts; ++j) {
     std::vector<double> start = seeded;
