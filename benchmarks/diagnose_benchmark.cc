@@ -4,7 +4,8 @@
 //   - a 30,000-row time-ordered log with position, temperature and load columns (every
 //     effect applicable, LuGre included), target < 10 s.
 // Both hide a position-independent effect (quadratic drag) so that the named effect's
-// residual tests run as well.
+// residual tests run as well. A third, a 3,000-row log of speed reversals with LuGre
+// hidden, times the search for LuGre's basin when it is there to be found.
 
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 
 #include "frictune/diagnose/diagnosis.h"
 #include "frictune/friction/synthetic.h"
+#include "../tests/diagnose/hidden_effect_data.h"  // the logs of the diagnosis tests
 
 namespace frictune {
 namespace {
@@ -47,20 +49,23 @@ void BM_DiagnoseSweep120(benchmark::State& state) {
 BENCHMARK(BM_DiagnoseSweep120)->Unit(benchmark::kMillisecond);
 
 void BM_DiagnoseLog30000(benchmark::State& state) {
-  SyntheticMotion motion;
-  motion.kind = SyntheticMotion::Kind::kSinusoid;
-  motion.peak_speed = 2.0;
-  motion.frequency = 0.2;
-  motion.sample_time = 0.01;
-  motion.duration = 150.0;
+  SyntheticMotion motion = testing::TimedLog(SyntheticMotion::Kind::kSinusoid, 2.0, 0.2, 0.01, 150.0,
+                                            {"time", "position", "temperature", "load"});
   motion.loads = {0.0, 1.5};
   motion.temperature_start = 25.0;
   motion.temperature_end = 40.0;
-  motion.columns = {"time", "position", "temperature", "load"};
   const Measurements data = GenerateMeasurements(HiddenDrag(), motion, 0.02, 1);
   Run(state, data);
 }
 BENCHMARK(BM_DiagnoseLog30000)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_DiagnoseHiddenLugre3000(benchmark::State& state) {
+  const ParameterizedModel truth = testing::Truth({ParseEffect("lugre")}, {{"sigma0", 2000.0}, {"sigma1", 4.0}});
+  const SyntheticMotion motion = testing::TimedLog(SyntheticMotion::Kind::kReversals, 1.0, 0.5, 0.002, 6.0, {"time"});
+  const Measurements data = GenerateMeasurements(truth, motion, 0.02, 1);
+  Run(state, data);
+}
+BENCHMARK(BM_DiagnoseHiddenLugre3000)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace
 }  // namespace frictune
