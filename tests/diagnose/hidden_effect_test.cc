@@ -131,14 +131,14 @@ TEST_F(HiddenEffects, InertiaIsNamed) {
 
 TEST_F(HiddenEffects, LugreIsNamed) {
   // Bristle stiffnesses of 500-8000 N*m/rad (the breakaway torque of about 6-13 N*m
-  // deflects the contact by 0.8-25 mrad before it slides) with damping of sigma0 times
-  // 2 ms, on a 1,000-row log of speed reversals. Below that damping the data barely
-  // constrain sigma1 (at sigma1 = 0.5 N*m*s/rad and 0.05 N*m of noise its 95 % interval is
-  // about as wide as its value) and the rule that the effect's parameters be identified
-  // can withhold the name (docs/diagnosis.md, "Detection limits").
+  // deflects the contact by 0.8-25 mrad before it slides) with light damping, sigma0
+  // times 0.5-0.6 ms, on a 1,000-row log of speed reversals. At 0.05 N*m of noise
+  // sigma1's 95 % interval is about as wide as its value; a damping may be zero, so it is
+  // judged by its interval alone (ParameterSpec::may_be_zero) and the name is not withheld
+  // (docs/diagnosis.md, "Detection limits").
   ExpectFound({"lugre",
-               {{{"sigma0", 500.0}, {"sigma1", 1.0}}, {{"sigma0", 2000.0}, {"sigma1", 4.0}},
-                {{"sigma0", 8000.0}, {"sigma1", 16.0}}},
+               {{{"sigma0", 500.0}, {"sigma1", 0.3}}, {{"sigma0", 2000.0}, {"sigma1", 1.0}},
+                {{"sigma0", 8000.0}, {"sigma1", 4.0}}},
                {0.02, 0.05},
                [] { return ReversalLog(); }},
               10, 9);

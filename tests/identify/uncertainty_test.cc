@@ -4,6 +4,9 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
+#include "frictune/friction/synthetic.h"
 #include "frictune/identify/separable_identifier.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/model_derivatives.h"
@@ -166,6 +169,32 @@ TEST(Uncertainty, FlagsATemperatureCoefficientOnDataAtOneTemperatureInWords) {
   }
   // The base parameters are still estimated, the coefficients held at zero.
   EXPECT_TRUE(u.parameters[0].well_identified) << u.parameters[0].reason;
+}
+
+// LuGre's damping may be zero (ParameterSpec::may_be_zero): at a tiny true value its
+// interval is far wider than the value, and it is judged by that interval alone, as an
+// effect's coefficient is, while the stiffness, which cannot vanish, is still held to its
+// value.
+TEST(Uncertainty, JudgesADampingThatMayBeZeroByItsIntervalAlone) {
+  SyntheticMotion motion;
+  motion.kind = SyntheticMotion::Kind::kReversals;
+  motion.peak_speed = 2.0;
+  motion.frequency = 1.0;
+  motion.duration = 1.5;
+  motion.sample_time = 5e-3;
+  ParameterizedModel truth = WithHiddenEffects(
+      PaperTable2Model(), {ParseHiddenEffect("lugre:sigma0=3000,sigma1=0.001")}, motion);
+  const Measurements data = GenerateMeasurements(truth, motion, 0.02, 11);
+  const ModelData prepared = PrepareModelData(data, truth.model);
+  const FitUncertainty u = EstimateUncertainty(
+      truth.model, prepared, truth.params, DefaultBounds(truth.model, ScaleOf(data)));
+  const ParameterLayout layout = truth.model.Layout(DataScale{});
+  const ParameterUncertainty& damping = u.parameters[layout.IndexOf("sigma1")];
+  ASSERT_TRUE(std::isfinite(damping.standard_error));
+  EXPECT_GT(damping.standard_error, 0.001);  // the interval is wider than the value
+  EXPECT_TRUE(damping.well_identified) << damping.reason;
+  EXPECT_LE(damping.lower, 0.0);
+  EXPECT_TRUE(u.parameters[layout.IndexOf("sigma0")].well_identified);
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ std::string RankDeficiency(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
 // Parameters that cannot be zero are judged against their value too; an effect's
 // coefficient, which may well be zero, by its interval alone.
 bool CannotBeZero(const ParameterSpec& spec, int i) {
-  return i < StribeckParameters::kSize || spec.minimum >= 0.0;
+  return i < StribeckParameters::kSize || (spec.minimum >= 0.0 && !spec.may_be_zero);
 }
 
 }  // namespace

@@ -35,6 +35,10 @@ struct ParameterSpec {
   bool linear = true;
   // Physical limit that every bound must respect: value >= minimum (or > 0 on a log scale).
   double minimum = -1e300;
+  // True when zero is a physical value although `minimum` is 0 (a damping): the
+  // uncertainty then judges the parameter by its interval alone, as an effect's
+  // coefficient, not also against its value as a quantity that cannot vanish.
+  bool may_be_zero = false;
   double lower = 0.0;   // default search box, scaled to the data
   double upper = 0.0;
   // Where a local method starts when the data suggest nothing better: 0 for an effect's

@@ -24,6 +24,7 @@ std::vector<ParameterSpec> Lugre::Parameters(const Effect&, const DataScale& sca
   ParameterSpec damping{"sigma1", "N*m*s/rad", "bristle damping", ParameterGroup::kShared,
                         SearchScale::kLinear, false};
   damping.minimum = 0.0;
+  damping.may_be_zero = true;  // an undamped bristle is a physical limit, not a failed fit
   damping.upper = 100.0 * scale.torque / scale.max_speed;
   damping.needs_variation_of = "time";
   return {stiffness, damping};
