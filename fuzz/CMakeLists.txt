@@ -93,3 +93,4 @@ foreach(name csv_reader sim_config command_line fit_json tune_scenarios)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_tune_scenarios PRIVATE frictune_scenarios)
+target_link_libraries(fuzz_command_line PRIVATE frictune_scenarios)  # generate's --effect

@@ -1,8 +1,10 @@
 // The small parsers behind command-line values: --bound NAME=LOWER:UPPER, --set KEY=VALUE,
-// --speeds and --add EFFECT[:option=value][,...]. The first byte chooses the parser (0
-// bound, 1 set, 2 speeds, 3 effects, modulo 4), the rest is the value as typed. Each
-// either gives a result that keeps its promises or throws std::invalid_argument.
+// --speeds, --add EFFECT[:option=value][,...] and generate's --effect
+// NAME[:key=value,...]. The first byte chooses the parser (0 bound, 1 set, 2 speeds,
+// 3 effects, 4 a hidden effect, modulo 5), the rest is the value as typed. Each either
+// gives a result that keeps its promises or throws std::invalid_argument.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +13,8 @@
 
 #include "frictune/data/speed_sweep.h"
 #include "frictune/friction/friction_model.h"
+#include "frictune/friction/model_json.h"
+#include "frictune/friction/synthetic.h"
 #include "frictune/sim/config.h"
 
 namespace {
@@ -63,13 +67,30 @@ void Speeds(const std::string& value) {
   }
 }
 
+// The effect hidden in generated data: the Table 2 model with it, on a sweep, has every
+// parameter finite and the values given in place of the defaults.
+void Hidden(const std::string& value) {
+  const frictune::HiddenEffect hidden = frictune::ParseHiddenEffect(value);
+  frictune::SyntheticMotion sweep;
+  sweep.speeds = frictune::ParseSpeedSweep("log:0.02:5:10");
+  const frictune::ParameterizedModel truth =
+      frictune::WithHiddenEffects(frictune::PaperTable2Model(), {hidden}, sweep);
+  Require(static_cast<int>(truth.params.size()) == truth.model.ParameterCount());
+  for (double p : truth.params) Require(std::isfinite(p));
+  const std::vector<std::string> names = truth.model.ParameterNames();
+  for (const auto& [name, given] : hidden.values) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    Require(at != names.end() && truth.params[at - names.begin()] == given);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string value(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    switch (data[0] % 4) {
+    switch (data[0] % 5) {
       case 0:
         Bound(value);
         break;
@@ -79,8 +100,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 2:
         Speeds(value);
         break;
-      default:
+      case 3:
         Effects(value);
+        break;
+      default:
+        Hidden(value);
         break;
     }
   } catch (const std::invalid_argument&) {
