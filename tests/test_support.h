@@ -17,9 +17,6 @@ inline std::string SourcePath(const std::string& relative) {
 // data/ with its known optimum.
 inline std::string Table2SweepPath() { return SourcePath("data/table2_n100.csv"); }
 
-// True in the AddressSanitizer + UndefinedBehaviorSanitizer build, where numerical code
-// runs a hundred times slower. Statistical tests of full-length optimiser runs skip there:
-// the optimised build runs them, and shorter runs of the same code cover memory safety.
 // The base model of eq. (25) at one speed.
 inline double BaseTorque(const double* x, double speed) {
   FrictionSample sample;
@@ -38,6 +35,9 @@ inline Measurements StribeckSweep(const StribeckParameters& params, const std::s
   return GenerateMeasurements(truth, motion, noise, seed);
 }
 
+// True in the AddressSanitizer + UndefinedBehaviorSanitizer build, where numerical code
+// runs a hundred times slower. Statistical tests of full-length optimiser runs skip there:
+// the optimised build runs them, and shorter runs of the same code cover memory safety.
 constexpr bool kSanitized =
 #ifdef FRICTUNE_SANITIZED
     true;

@@ -12,24 +12,16 @@
 
 #include "apps/run_frictune.h"
 #include "frictune/friction/effect.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
+using testing::ReadJson;
+using testing::TempPath;
 using testing::CommandResult;
 using testing::Frictune;
-
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_effects_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
-nlohmann::json ReadJson(const std::string& path) {
-  std::ifstream file(path);
-  return nlohmann::json::parse(file);
-}
 
 std::string Header(const std::string& csv_path) {
   std::ifstream csv(csv_path);

@@ -11,26 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_frictune.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
+using testing::ReadText;
+using testing::TempPath;
 using testing::CommandResult;
 using testing::Frictune;
-
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_report_cli_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 TEST(ReportCli, HelpTeachesWithExamplesAndListsTheKinds) {
   const CommandResult help = Frictune("report --help");

@@ -10,22 +10,17 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_frictune.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
+using testing::TempPath;
 using testing::CommandResult;
 
 CommandResult Simulate(const std::string& arguments) {
   return testing::Frictune("simulate " + arguments);
-}
-
-// The process id keeps concurrent runs of the suite (two build folders) apart.
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_simulate_" + std::to_string(::getpid()) + "_" + name))
-      .string();
 }
 
 TEST(SimulateCli, HelpTeachesWithAnExample) {

@@ -10,23 +10,15 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_frictune.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
+using testing::ReadJson;
+using testing::TempPath;
 using testing::CommandResult;
-
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_tune_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
-nlohmann::json ReadJson(const std::string& path) {
-  std::ifstream file(path);
-  return nlohmann::json::parse(file);
-}
 
 // Two short scenarios keep the end-to-end runs quick.
 std::string ScenarioFile() {

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <stdexcept>
 
-#include "fleet/fleet_test_support.h"
+#include "scratch_files.h"
 #include "frictune/fleet/content_hash.h"
 
 namespace frictune {

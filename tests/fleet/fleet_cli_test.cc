@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "apps/run_frictune.h"
-#include "fleet/fleet_test_support.h"
+#include "scratch_files.h"
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/speed_sweep.h"
 #include "frictune/friction/model_json.h"

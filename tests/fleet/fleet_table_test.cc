@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "fleet/fleet_test_support.h"
+#include "scratch_files.h"
 #include "frictune/fleet/result_store.h"
 
 namespace frictune {

@@ -16,18 +16,13 @@
 #include "frictune/report/html_report.h"
 #include "frictune/report/output_file.h"
 #include "report/headless_browser.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
-// The process id keeps concurrent runs of the suite (two build folders) apart.
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_report_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
+using testing::TempPath;
 // Opens the page and checks what every report must show; returns the page's status.
 nlohmann::json ExpectRendered(const std::string& html, std::size_t charts) {
   const std::string png = html + ".png";

@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace frictune::testing {
 
@@ -37,6 +41,19 @@ inline std::string ReadText(const std::string& path) {
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
+}
+
+inline nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadText(path)); }
+
+// A file name under the system's temporary folder for the running test suite:
+// frictune_SUITE_PID_NAME. The process id keeps concurrent runs of the suite (two build
+// folders) apart, the suite keeps suites that use the same name apart.
+inline std::string TempPath(const std::string& name) {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string suite = test ? test->test_suite_name() : "suite";
+  return (std::filesystem::temp_directory_path() /
+          ("frictune_" + suite + "_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 }  // namespace frictune::testing
