@@ -14,7 +14,7 @@ IdentifyInput PrepareIdentifyInput(const std::string& text, const std::string& s
   input.data = ParseMeasurementsCsv(text, source, drive, &input.warnings, csv);
   CheckIdentifiable(input.data, &input.warnings);
   input.model = FrictionModel(effects);
-  PrepareModelData(input.data, input.model);  // a missing column is an error here
+  CheckModelInputs(input.data, input.model);  // a missing column is an error here
   input.scale = ScaleOf(input.data);
   input.model.AdaptTo(input.scale);
   const ParameterLayout layout = input.model.Layout(input.scale);

@@ -57,7 +57,7 @@ void CheckIncreasing(const Measurements& data, const std::vector<double>& time,
 
 }  // namespace
 
-ModelData PrepareModelData(const Measurements& data, const FrictionModel& model) {
+void CheckModelInputs(const Measurements& data, const FrictionModel& model) {
   for (const Effect& effect : model.effects()) {
     for (const std::string& columns : InfoOf(effect.kind).columns) {
       if (!HasColumn(data, columns)) {
@@ -67,6 +67,14 @@ ModelData PrepareModelData(const Measurements& data, const FrictionModel& model)
       }
     }
   }
+  if (model.IsDynamic()) CheckIncreasing(data, *Signal(data, "time"), "lugre");
+  if (model.Has(EffectKind::kInertia) && !Signal(data, "acceleration")) {
+    CheckIncreasing(data, *Signal(data, "time"), "inertia (differentiating speed over time)");
+  }
+}
+
+ModelData PrepareModelData(const Measurements& data, const FrictionModel& model) {
+  CheckModelInputs(data, model);
   ModelData prepared;
   prepared.source = data.source;
   prepared.torque = data.torque;
@@ -83,11 +91,8 @@ ModelData PrepareModelData(const Measurements& data, const FrictionModel& model)
   fill("temperature", &FrictionSample::temperature, &prepared.has_temperature);
   fill("load", &FrictionSample::load, &prepared.has_load);
   fill("acceleration", &FrictionSample::acceleration, &prepared.has_acceleration);
-  if (model.IsDynamic()) CheckIncreasing(data, *Signal(data, "time"), "lugre");
   if (model.Has(EffectKind::kInertia) && !prepared.has_acceleration) {
-    const std::vector<double>& time = *Signal(data, "time");
-    CheckIncreasing(data, time, "inertia (differentiating speed over time)");
-    const std::vector<double> acceleration = SmoothDerivative(time, data.speed);
+    const std::vector<double> acceleration = SmoothDerivative(*Signal(data, "time"), data.speed);
     for (std::size_t i = 0; i < data.size(); ++i) prepared.samples[i].acceleration = acceleration[i];
     prepared.has_acceleration = true;
   }

@@ -28,6 +28,10 @@ struct ModelData {
 // (data/differentiate.h); LuGre needs `time` increasing strictly. Signals no effect needs
 // are copied when present and 0 otherwise.
 ModelData PrepareModelData(const Measurements& data, const FrictionModel& model);
+// What PrepareModelData checks of `data` for `model`, without building the samples: every
+// column the effects need is present, and `time` increases where LuGre or a differentiated
+// inertia needs it. Throws DataError as PrepareModelData does.
+void CheckModelInputs(const Measurements& data, const FrictionModel& model);
 
 // The sizes of the data that default bounds scale to (friction/data_scale.h), with the
 // dominant period of the base model's residual in position when `position` is present
