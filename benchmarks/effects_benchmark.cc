@@ -1,5 +1,6 @@
 // The cost of effects: J_e per sample for the base model and for each effect (the
-// template FrictionModel::Torque row by row, and the base model's vectorised fast path),
+// template FrictionModel::Torque row by row, and the vectorised fast path of every static
+// model),
 // Ceres on each single-effect model and the separable solver on a composed model, all on
 // the 100-sample Table 2 sweep (data/table2_n100.csv). Each fit reports the J_e it
 // reached, so time and quality are read together.
@@ -48,8 +49,8 @@ const char* const kEffects[] = {"",        "stribeck-exponent", "quadratic-visco
                                 "position-ripple", "temperature", "load-dependent",
                                 "inertia", "lugre"};
 
-// J_e at the middle of the default box, by `path` (0: ModelObjective::Cost, the fast path
-// for the base model; 1: the template row by row).
+// J_e at the middle of the default box, by `path` (0: ModelObjective::Cost, the
+// vectorised fast path for a static model; 1: the template row by row).
 void BM_CostPerSample(benchmark::State& state, const std::string& effect, int path) {
   const Measurements& data = Table2WithColumns();
   const FrictionModel model = ModelOf(effect);
@@ -91,11 +92,14 @@ const bool kRegistered = [] {
     const std::string name = *effect ? effect : "base";
     benchmark::RegisterBenchmark(("BM_CostPerSample/template/" + name).c_str(), BM_CostPerSample,
                                  std::string(effect), 1);
+    if (!ModelOf(effect).IsDynamic()) {
+      benchmark::RegisterBenchmark(("BM_CostPerSample/fast/" + name).c_str(), BM_CostPerSample,
+                                   std::string(effect), 0);
+    }
     benchmark::RegisterBenchmark(("BM_Ceres/" + name).c_str(), BM_Identify, std::string("ceres"),
                                  std::string(effect))
         ->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("BM_CostPerSample/fast/base", BM_CostPerSample, std::string(), 0);
   benchmark::RegisterBenchmark("BM_Separable/base", BM_Identify, std::string("separable"),
                                std::string())
       ->Unit(benchmark::kMillisecond);

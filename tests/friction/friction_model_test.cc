@@ -64,14 +64,23 @@ std::vector<double> RandomPoint(const ParameterLayout& layout, std::mt19937_64* 
   return p;
 }
 
-// The fast path (the base model's vectorised branches; the block split of any model) is
-// the template: to 1e-12 relative, the rounding of summing a few hundred squares in a
-// different order, and far below any difference a wrong term would make.
+// The fast path (the vectorised branches of a static model; the block split of any model)
+// is the template: to 1e-12 relative, the rounding of summing a few hundred squares in a
+// different order, and far below any difference a wrong term would make. Each effect
+// alone, and every static effect at once, so that each term also meets the others; a few
+// rows at rest, where a static model is 0, count too.
 TEST(FrictionModelTest, ObjectiveCostEqualsTemplateForBaseAndEveryEffect) {
   std::mt19937_64 rng(11);
-  const Measurements log = RandomLog(301, &rng);
+  Measurements log = RandomLog(301, &rng);
+  for (std::size_t i : {17, 150, 222}) log.speed[i] = 0.0;
   const DataScale scale = ScaleOf(log);
-  for (const FrictionModel& model : SingleEffectModels()) {
+  std::vector<FrictionModel> models = SingleEffectModels();
+  std::vector<Effect> statics;
+  for (const FrictionModel& model : models) {
+    if (!model.IsBase() && !model.IsDynamic()) statics.push_back(model.effects()[0]);
+  }
+  models.push_back(FrictionModel(statics));
+  for (const FrictionModel& model : models) {
     SCOPED_TRACE(model.Description());
     const ModelObjective objective(model, PrepareModelData(log, model));
     const ParameterLayout layout = model.Layout(scale);

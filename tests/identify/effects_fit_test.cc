@@ -200,15 +200,38 @@ TEST_P(EffectFitTest, AddingTheMissingEffectBringsTheErrorDownToTheNoise) {
   EXPECT_NEAR(with.rms / noise, 1.0, 0.10) << "with " << effect;
 }
 
+// The name of a test instance: the effect's, with '_' for '-'.
+std::string EffectTestName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryEffect, EffectFitTest,
                          ::testing::Values("stribeck-exponent", "quadratic-viscous",
                                            "position-ripple", "temperature", "load-dependent",
                                            "inertia"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         EffectTestName);
+
+// The static effects by ga+ceres as shipped (the island GA, M = 300 over 10,000
+// generations, then Ceres): a global search, so one draw of ten may end in a local
+// minimum (the contract asks for 90 % of draws); the other nine must cover the truth.
+// Measured on these draws: one trapped for quadratic-viscous (a negative drag balanced by
+// a larger viscous term, RMS 1.31 times the noise), none for the others. Inertia is left
+// out: on its sinusoid log, with few rows at low speed, two draws of ten end with all
+// four islands in the deceptive minimum of the positive branch (Fc_pos = 0, vs_pos near
+// 3.5 rad/s, RMS 3.7 times the noise); docs/effects.md says so, and separable covers it.
+class GaCeresEffectFitTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GaCeresEffectFitTest, CoversTheTruthAndReachesTheNoise) {
+  if (testing::kSanitized) GTEST_SKIP() << "statistical test of full optimiser runs";
+  CheckCoverage(GetParam(), "ga+ceres", PipelineOptions(), /*trapped_allowed=*/1);
+}
+
+INSTANTIATE_TEST_SUITE_P(StaticEffects, GaCeresEffectFitTest,
+                         ::testing::Values("stribeck-exponent", "quadratic-viscous",
+                                           "position-ripple", "temperature", "load-dependent"),
+                         EffectTestName);
 
 // Two and three effects together fit to the noise, and naming them in another order gives
 // the same optimum: the model keeps its canonical order.

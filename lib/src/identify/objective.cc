@@ -1,7 +1,6 @@
 #include "frictune/identify/objective.h"
 
 #include <cmath>
-#include <numeric>
 
 namespace frictune {
 
@@ -12,61 +11,19 @@ std::vector<double> ModelResiduals(const FrictionModel& model, const std::vector
   return residuals;
 }
 
-void ModelObjective::FastBranch::Fill(const std::vector<double>& speeds,
-                                      const std::vector<double>& torques) {
-  // Padded with zero-weight rows to whole SIMD packets, so Eigen never falls back to the
-  // scalar exp for a remainder.
-  constexpr Eigen::Index kPacket = Eigen::internal::packet_traits<double>::size;
-  rows = static_cast<Eigen::Index>(speeds.size());
-  const Eigen::Index padded = (rows + kPacket - 1) / kPacket * kPacket;
-  speed.setOnes(padded);
-  torque.setZero(padded);
-  weight.setZero(padded);
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    speed[i] = speeds[i];
-    torque[i] = torques[i];
-    weight[i] = 1.0;
-  }
-  speed_squared = speed.square();
-}
-
-double ModelObjective::FastBranch::Cost(const double* p) const {
-  if (rows == 0) return 0.0;
-  const double inverse_vs_squared = 1.0 / (p[2] * p[2]);
-  // eq. (28) in the branch's direction, squared and summed as in eq. (29). One fused
-  // expression: Eigen evaluates it lazily, without a temporary array.
-  return 0.5 * (weight * (torque - p[0] - p[3] * speed -
-                          (p[1] - p[0]) * (-inverse_vs_squared * speed_squared).exp())
-                             .square())
-                   .sum();
-}
-
 ModelObjective::ModelObjective(const FrictionModel& model, const ModelData& data)
-    : model_(model), data_(data) {
+    : model_(model), data_(data), offsets_(model) {
   split_ = !model.Layout(DataScale{}).HasShared() && !model.IsDynamic();
-  std::vector<double> speeds[2], torques[2];
+  std::vector<std::size_t> rows[2];
   for (std::size_t i = 0; i < data.size(); ++i) {
     const double v = data.samples[i].speed;
-    const int branch = v > 0.0 ? 0 : 1;
-    const double direction = v > 0.0 ? 1.0 : -1.0;
-    branch_rows_[branch].push_back(i);
-    speeds[branch].push_back(direction * v);
-    torques[branch].push_back(direction * data.torque[i]);
+    if (v == 0.0) {
+      rest_cost_ += 0.5 * data.torque[i] * data.torque[i];
+    } else {
+      rows[v > 0.0 ? 0 : 1].push_back(i);
+    }
   }
-  all_rows_.resize(data.size());
-  std::iota(all_rows_.begin(), all_rows_.end(), std::size_t{0});
-  if (model.IsBase()) {
-    for (int b = 0; b < 2; ++b) fast_[b].Fill(speeds[b], torques[b]);
-  }
-}
-
-double ModelObjective::RowsCost(const std::vector<std::size_t>& rows, const double* p) const {
-  double sum = 0.0;
-  for (std::size_t i : rows) {
-    const double e = data_.torque[i] - model_.Torque(p, data_.samples[i]);
-    sum += e * e;
-  }
-  return 0.5 * sum;
+  for (int b = 0; b < 2; ++b) fast_[b] = VectorisedBranch(b, rows[b], data, model);
 }
 
 double ModelObjective::TemplateCost(const double* p) const {
@@ -81,14 +38,18 @@ double ModelObjective::TemplateCost(const double* p) const {
 
 double ModelObjective::BlockCost(int block, const double* p) const {
   if (!split_) return Cost(p);
-  if (model_.IsBase()) return fast_[block].Cost(p + StribeckParameters::kPerBranch * block);
-  return RowsCost(branch_rows_[block], p);
+  // The rows at rest count in the last block, so the blocks sum to the cost.
+  const double rest = block == 1 ? rest_cost_ : 0.0;
+  if (model_.IsBase()) {
+    return fast_[block].BaseCost(p + StribeckParameters::kPerBranch * block) + rest;
+  }
+  return fast_[block].StaticCost(offsets_, p) + rest;
 }
 
 double ModelObjective::Cost(const double* p) const {
   if (model_.IsDynamic()) return TemplateCost(p);
-  if (!split_) return RowsCost(all_rows_, p);
-  return BlockCost(0, p) + BlockCost(1, p);
+  if (split_) return BlockCost(0, p) + BlockCost(1, p);
+  return fast_[0].StaticCost(offsets_, p) + fast_[1].StaticCost(offsets_, p) + rest_cost_;
 }
 
 Eigen::VectorXd ModelObjective::Residuals(const double* p) const {

@@ -6,6 +6,7 @@
 
 #include "frictune/friction/friction_model.h"
 #include "frictune/identify/model_data.h"
+#include "frictune/identify/vectorised_branch.h"
 
 namespace frictune {
 
@@ -25,10 +26,10 @@ std::vector<double> ModelResiduals(const FrictionModel& model, const std::vector
 // The identification objective of the paper, eqs. (28)-(30), for any friction model:
 //   e_I = torque_measured - T_f(x, sample)          eq. (28), [N*m]
 //   J_e = 1/2 sum e_I^2                             eq. (29), [N^2*m^2]
-// Cost() is the hot path of every identifier. For the base model it takes a vectorised
-// fast path (the two branches held apart as contiguous arrays so the exponential
-// vectorises), which a test pins to FrictionModel::Torque; every other model evaluates
-// the template row by row.
+// Cost() is the hot path of every identifier. A static model (every model but LuGre)
+// takes a vectorised fast path, its two branches held apart as contiguous arrays
+// (vectorised_branch.h), which a test pins to FrictionModel::Torque; LuGre's bristle
+// state runs along the rows, so a dynamic model evaluates the template row by row.
 class ModelObjective {
  public:
   ModelObjective(const FrictionModel& model, const ModelData& data);
@@ -48,28 +49,17 @@ class ModelObjective {
   const FrictionModel& model() const { return model_; }
   const ModelData& data() const { return data_; }
   std::size_t size() const { return data_.size(); }
-  bool HasPositive() const { return !branch_rows_[0].empty(); }
-  bool HasNegative() const { return !branch_rows_[1].empty(); }
+  bool HasPositive() const { return fast_[0].rows() > 0; }
+  bool HasNegative() const { return fast_[1].rows() > 0; }
   int Blocks() const { return split_ ? 2 : 1; }
 
  private:
-  // One branch's rows with its direction folded in, so both branches evaluate as
-  //   |torque| - [Fc + (Fs - Fc) exp(-(v/vs)^2) + sigma |v|].
-  struct FastBranch {
-    Eigen::ArrayXd speed, speed_squared, torque, weight;
-    Eigen::Index rows = 0;
-    void Fill(const std::vector<double>& speeds, const std::vector<double>& torques);
-    // 1/2 sum of squared residuals at the branch's [Fc, Fs, vs, sigma] = p[0..3].
-    double Cost(const double* p) const;
-  };
-  double RowsCost(const std::vector<std::size_t>& rows, const double* p) const;
-
   FrictionModel model_;
   ModelData data_;
-  bool split_;                                // the cost splits by branch
-  std::vector<std::size_t> branch_rows_[2];   // rows of each branch
-  std::vector<std::size_t> all_rows_;
-  FastBranch fast_[2];                        // the base model's fast path
+  bool split_;                   // the cost splits by branch
+  StaticEffectOffsets offsets_;  // of a static model's effects
+  VectorisedBranch fast_[2];     // a static model's fast path, one per branch
+  double rest_cost_ = 0.0;       // of the rows at zero speed, where a static model is 0
 };
 
 }  // namespace frictune
