@@ -218,9 +218,9 @@ INSTANTIATE_TEST_SUITE_P(EveryEffect, EffectFitTest,
 // minimum (the contract asks for 90 % of draws); the other nine must cover the truth.
 // Measured on these draws: one trapped for quadratic-viscous (a negative drag balanced by
 // a larger viscous term, RMS 1.31 times the noise), none for the others. Inertia is left
-// out: on its sinusoid log, with few rows at low speed, two draws of ten end with all
-// four islands in the deceptive minimum of the positive branch (Fc_pos = 0, vs_pos near
-// 3.5 rad/s, RMS 3.7 times the noise); docs/effects.md says so, and separable covers it.
+// out: two draws of ten end with all four islands in the deceptive minimum of the
+// positive branch (Fc_pos = 0, vs_pos near 3.5 rad/s, RMS 3.7 times the noise), misled by
+// the inertia's wide default box (docs/effects.md); separable covers it.
 class GaCeresEffectFitTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GaCeresEffectFitTest, CoversTheTruthAndReachesTheNoise) {
