@@ -70,7 +70,7 @@ double VectorisedBranch::StaticCost(const StaticEffectOffsets& at, const double*
   if (rows_ == 0) return 0.0;
   const double* q = p + StribeckParameters::kPerBranch * branch_;
   const double inverse_vs_squared = 1.0 / (q[2] * q[2]);
-  const double log_vs = std::log(q[2]);
+  const double log_vs = at.exponent >= 0 ? std::log(q[2]) : 0.0;
   const Eigen::Index padded = speed_.size();
   double sum = 0.0;
   for (Eigen::Index start = 0; start < padded; start += kChunk) {
