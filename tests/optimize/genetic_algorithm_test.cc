@@ -92,6 +92,32 @@ TEST(GeneticAlgorithm, CountsSplitCostTermsProRata) {
   EXPECT_EQ(result.evaluations, (calls.load() + 1) / 3);
 }
 
+TEST(GeneticAlgorithm, ABatchedTermCostGivesTheSameSearchInOneCallAGeneration) {
+  BoxProblem problem = SplitShiftedSphere();
+  const auto split = problem.block_cost;
+  std::atomic<std::int64_t> batches{0}, terms{0};
+  problem.block_costs = [&batches, &terms, split](int count, const int* blocks,
+                                                  const double* const* points, double* costs) {
+    ++batches;
+    terms += count;
+    for (int n = 0; n < count; ++n) costs[n] = split(blocks[n], points[n]);
+  };
+  problem.block_cost = [](int, const double*) -> double {
+    ADD_FAILURE() << "the GA calls block_cost although block_costs is given";
+    return 0.0;
+  };
+  GeneticAlgorithm::Options options = SmallRun();
+  options.threads = 2;
+  const MinimizeResult batched = GeneticAlgorithm(options).Minimize(problem);
+  const MinimizeResult single = GeneticAlgorithm(options).Minimize(SplitShiftedSphere());
+  EXPECT_EQ(batched.x, single.x);
+  EXPECT_EQ(batched.best_cost_history, single.best_cost_history);
+  EXPECT_EQ(batched.evaluations, single.evaluations);
+  EXPECT_EQ(batched.evaluations, (terms.load() + 1) / 3);
+  // One call per island and generation.
+  EXPECT_EQ(batches.load(), options.islands * options.generations);
+}
+
 // The random stream and the arithmetic on the costs are part of the GA's contract: the
 // identification and tuning results in docs/ come from them. The values below were
 // recorded from runs on the split sphere, with frictune's defaults (islands, decade
@@ -153,6 +179,10 @@ TEST(GeneticAlgorithm, RejectsAGroupingThatDoesNotFit) {
   problem.block_of = {0, 2, 2};  // term 1 has no variables
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
   problem.block_of = {0, -1, 1};
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  problem = SplitShiftedSphere();
+  problem.block_costs = [](int, const int*, const double* const*, double*) {};
+  problem.block_cost = nullptr;  // a batch with nothing to fall back on
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
 }
 

@@ -24,6 +24,9 @@ void BoxProblem::Validate() const {
     }
   }
   if (!cost) throw std::invalid_argument("the problem has no cost function");
+  if (block_costs && !block_cost) {
+    throw std::invalid_argument("the problem has a batched term cost but no block_cost");
+  }
   if (!block_cost) return;
   if (block_of.size() != lower.size()) {
     std::ostringstream message;

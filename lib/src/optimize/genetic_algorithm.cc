@@ -47,10 +47,11 @@ struct Island {
   };
   std::vector<Improvement> improvements;
   std::int64_t term_evaluations = 0;
-  struct Term {
-    int individual, block;
-  };
-  std::vector<Term> unknown;   // scratch: the terms to evaluate this generation
+  // Scratch: the terms to evaluate this generation, each an individual, its term and its
+  // genes, and the values they get.
+  std::vector<int> owners, blocks;
+  std::vector<const double*> points;
+  std::vector<double> values;
   std::exception_ptr failure;  // the cost function's exception, which stopped the island
 };
 
@@ -93,9 +94,17 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   const int generations = options_.generations;
   const int blocks = problem.Blocks();
   const std::vector<int> block_of = blocks > 1 ? problem.block_of : std::vector<int>(d, 0);
-  // Cost term b at x: the problem's split cost, or its whole cost when it has one term.
-  auto term_cost = [&problem, blocks](int b, const double* x) {
-    return blocks > 1 ? problem.block_cost(b, x) : problem.cost(x);
+  // Cost terms blocks[n] at points[n]: the problem's split cost, batched when it can
+  // be, or its whole cost when it has one term.
+  auto term_costs = [&problem, blocks](int count, const int* terms,
+                                       const double* const* points, double* values) {
+    if (blocks > 1 && problem.block_costs) {
+      problem.block_costs(count, terms, points, values);
+    } else {
+      for (int n = 0; n < count; ++n) {
+        values[n] = blocks > 1 ? problem.block_cost(terms[n], points[n]) : problem.cost(points[n]);
+      }
+    }
   };
 
   // Island k holds individuals k M / K .. (k + 1) M / K - 1 of the population, drawn
@@ -110,7 +119,9 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     island.rng.seed(seed);
     island.population = internal::Population(size, d, blocks);
     island.offspring = internal::Population(size, d, blocks);
-    island.unknown.resize(static_cast<std::size_t>(size) * blocks);
+    for (auto* scratch : {&island.owners, &island.blocks}) scratch->resize(size * blocks);
+    island.points.resize(size * blocks);
+    island.values.resize(size * blocks);
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < d; ++j) {
         island.population.Genes(i)[j] =
@@ -129,20 +140,22 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     for (int i = 0; i < population.size; ++i) {
       const double* terms = population.Terms(i);
       for (int b = 0; b < blocks; ++b) {
-        island.unknown[count] = {i, b};
+        island.owners[count] = i;
+        island.blocks[count] = b;
+        island.points[count] = population.Genes(i);
         count += std::isnan(terms[b]);
       }
     }
+    try {
+      term_costs(count, island.blocks.data(), island.points.data(), island.values.data());
+    } catch (...) {
+      island.failure = std::current_exception();
+      return false;
+    }
     for (int n = 0; n < count; ++n) {
-      const auto [i, b] = island.unknown[n];
-      try {
-        const double value = term_cost(b, population.Genes(i));
-        population.Terms(i)[b] =
-            std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
-      } catch (...) {
-        island.failure = std::current_exception();
-        return false;
-      }
+      const double value = island.values[n];
+      population.Terms(island.owners[n])[island.blocks[n]] =
+          std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
     }
     island.term_evaluations += count;
     for (int i = 0; i < population.size; ++i) {

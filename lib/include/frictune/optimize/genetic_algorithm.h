@@ -37,8 +37,9 @@ namespace frictune {
 // a run many others) inherits its parent's cost instead of being evaluated again. For a
 // cost split into terms over groups of variables (BoxProblem::block_cost), the same
 // holds term by term: a child whose group of variables equals either parent's keeps that
-// parent's term. `evaluations` counts the cost calls actually made (terms pro rata), at
-// most M T; the search itself is the same with or without the split.
+// parent's term. A generation's new terms go to BoxProblem::block_costs in one call when
+// the problem has it. `evaluations` counts the cost calls actually made (terms pro rata),
+// at most M T; the search itself is the same with or without the split or the batch.
 class GeneticAlgorithm {
  public:
   enum class MutationStep {
