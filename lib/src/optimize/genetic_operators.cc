@@ -131,6 +131,8 @@ void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* populatio
   }
   std::uint64_t* swapped = words > 1 ? swapped_many.data() : &swapped_one;
   std::uint64_t* kept = words > 1 ? kept_many.data() : &kept_one;
+  std::uint64_t unknown;
+  std::memcpy(&unknown, &kUnknown, sizeof unknown);
   for (int k = 1; k + 1 < population->size; k += 2) {
     if (UnitDraw(rng) >= p_c) continue;
     std::fill_n(swapped, words, 0);
@@ -139,14 +141,20 @@ void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* populatio
                      block_of, rng, swapped, kept);
     double* terms_a = population->Terms(k);
     double* terms_b = population->Terms(k + 1);
+    // Each term as in its own parent (no gene of it moved), as in the other parent
+    // (swapped whole) or a mix of both (unknown), by masks rather than branches: which
+    // one it is depends on the coins.
     for (int block = 0; block < blocks; ++block) {
-      const std::uint64_t bit = std::uint64_t{1} << (block % 64);
-      if (!(swapped[block / 64] & bit)) continue;  // as in its own parent
-      if (kept[block / 64] & bit) {
-        terms_a[block] = terms_b[block] = kUnknown;  // a mix of both parents
-      } else {
-        std::swap(terms_a[block], terms_b[block]);  // as in the other parent
-      }
+      const std::uint64_t moved = 0 - ((swapped[block / 64] >> (block % 64)) & 1u);
+      const std::uint64_t mixed = moved & (0 - ((kept[block / 64] >> (block % 64)) & 1u));
+      std::uint64_t x, y;
+      std::memcpy(&x, &terms_a[block], sizeof x);
+      std::memcpy(&y, &terms_b[block], sizeof y);
+      const std::uint64_t difference = (x ^ y) & moved & ~mixed;
+      x = ((x ^ difference) & ~mixed) | (unknown & mixed);
+      y = ((y ^ difference) & ~mixed) | (unknown & mixed);
+      std::memcpy(&terms_a[block], &x, sizeof x);
+      std::memcpy(&terms_b[block], &y, sizeof y);
     }
   }
 }
