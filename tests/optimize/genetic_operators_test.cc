@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 // Each operator against its definition. Rates are checked over enough draws that the
 // tolerance is 4 to 6 standard deviations of the estimate (computed beside each check):
@@ -206,6 +207,11 @@ TEST(GeneticOperators, MutatedGenesAreReflectedIntoTheBox) {
   EXPECT_DOUBLE_EQ(MutateGene(0.1, 0.0, 1.0, 1.0, -0.5), 0.4);
   EXPECT_DOUBLE_EQ(MutateGene(0.5, 0.0, 10.0, 0.1, 0.5), 1.0);
   EXPECT_DOUBLE_EQ(MutateGene(0.0, 0.0, 1.0, 1.0, -1.0), 1.0);
+  // Inside the box, on a bound, and through both bounds of a box off zero.
+  EXPECT_EQ(MutateGene(0.25, 0.0, 1.0, 1.0, 0.5), 0.75);
+  EXPECT_EQ(MutateGene(0.5, 0.0, 1.0, 1.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(MutateGene(-1.5, -2.0, -1.0, 0.5, -1.5), -1.75);
+  EXPECT_DOUBLE_EQ(MutateGene(-1.5, -2.0, -1.0, 0.5, 1.5), -1.25);
 }
 
 struct MutationCount {
@@ -260,6 +266,30 @@ TEST(GeneticOperators, MutationRateFollowsTheSchedule) {
     EXPECT_NEAR(count.share, p_m, 0.035 * p_m) << "t = " << t;
   }
   EXPECT_EQ(CountMutations(1.0, GeneticAlgorithm::MutationStep::kUniform).share, 1.0);
+}
+
+TEST(GeneticOperators, ATinyMutationProbabilityMutatesNothing) {
+  // At p_m = 1e-300 a geometric skip is about 1e300 genes, beyond every integer type:
+  // the mutation ends without moving a gene (a chance of 1e-297 here).
+  Population population(11, 3, 1);
+  for (int i = 0; i < 11; ++i) {
+    std::fill_n(population.Genes(i), 3, 0.5);
+    population.Terms(i)[0] = 1.0;
+  }
+  const Population before = population;
+  const std::vector<int> block_of(3, 0);
+  const std::vector<double> lower(3, 0.0), upper(3, 1.0);
+  Rng rng(12);
+  for (int call = 0; call < 100; ++call) {
+    Mutate(1e-300, GeneticAlgorithm::MutationStep::kUniform, lower.data(), upper.data(),
+           block_of.data(), rng, &population);
+  }
+  EXPECT_EQ(population.rows, before.rows);
+}
+
+TEST(GeneticOperators, APopulationOf2To32GenesIsRefused) {
+  // 2^17 individuals of 2^15 genes; refused before anything is allocated.
+  EXPECT_THROW(Population(1 << 17, 1 << 15, 1), std::length_error);
 }
 
 TEST(GeneticOperators, DecadeStepsReachSmallScalesAndUniformStepsDoNot) {

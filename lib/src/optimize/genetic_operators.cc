@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace frictune::internal {
 namespace {
@@ -12,10 +14,20 @@ constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 // Mutation step scales relative to a variable's range: eight decades.
 constexpr double kStepScales[8] = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
 
+// `size`, once its individuals' genes are known to number fewer than 2^32.
+int CheckedSize(int size, int dimension) {
+  if (static_cast<std::uint64_t>(size) * static_cast<std::uint64_t>(dimension) >
+      std::numeric_limits<std::uint32_t>::max()) {
+    throw std::length_error("a population of " + std::to_string(size) + " individuals of " +
+                            std::to_string(dimension) + " genes holds 2^32 genes or more");
+  }
+  return size;
+}
+
 }  // namespace
 
 Population::Population(int size, int dimension, int blocks)
-    : size(size),
+    : size(CheckedSize(size, dimension)),
       dimension(dimension),
       blocks(blocks),
       stride((dimension + blocks + kChunk - 1) / kChunk * kChunk),
@@ -161,8 +173,12 @@ void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* populatio
 
 double MutateGene(double gene, double lower, double upper, double scale, double step) {
   double value = gene + (upper - lower) * scale * step;
-  if (value < lower) value = 2.0 * lower - value;
-  if (value > upper) value = 2.0 * upper - value;
+  // The reflection at a bound crossed, by max and min rather than an unpredictable
+  // branch: 2 lower - value exceeds value exactly when value < lower (and rounding keeps
+  // that order), so the max is the reflection then and value otherwise; likewise the min
+  // at the upper bound.
+  value = std::max(value, 2.0 * lower - value);
+  value = std::min(value, 2.0 * upper - value);
   // A step of at most the whole range needs one reflection; the clamp only absorbs
   // rounding at the bounds.
   return std::clamp(value, lower, upper);
@@ -171,12 +187,19 @@ double MutateGene(double gene, double lower, double upper, double scale, double 
 void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower,
             const double* upper, const int* block_of, Rng& rng, Population* population) {
   if (p_m <= 0.0) return;
-  const int d = population->dimension;
-  const std::int64_t genes = static_cast<std::int64_t>(population->size - 1) * d;
+  // Genes are numbered in 32 bits (a population holds fewer than 2^32, see Population),
+  // whose division is cheaper than a 64-bit one.
+  const std::uint32_t d = static_cast<std::uint32_t>(population->dimension);
+  const std::uint32_t genes = static_cast<std::uint32_t>(population->size - 1) * d;
   const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
-  for (std::int64_t g = -1;;) {
-    g += 1 + static_cast<std::int64_t>(std::floor(std::log1p(-UnitDraw(rng)) / log_keep));
-    if (g >= genes) break;
+  // `next` is the first gene not yet passed; each mutation skips a geometric number of
+  // genes, compared as a double before any conversion, so that the skip of a tiny p_m,
+  // beyond every integer type, ends the loop.
+  for (std::uint32_t next = 0;;) {
+    const double skip = std::floor(std::log1p(-UnitDraw(rng)) / log_keep);
+    if (skip >= static_cast<double>(genes - next)) break;
+    const std::uint32_t g = next + static_cast<std::uint32_t>(skip);
+    next = g + 1;
     const int i = 1 + static_cast<int>(g / d);
     const int j = static_cast<int>(g % d);
     double* x = population->Genes(i);

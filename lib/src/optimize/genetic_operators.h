@@ -42,7 +42,9 @@ inline double MutationProbability(const GeneticAlgorithm::Options& options, int 
 // One subpopulation: `size` individuals of `dimension` genes, the cost terms of each
 // (`blocks` per individual, NaN until evaluated) and their sum, its cost. An
 // individual's genes and terms lie in one row, padded to whole chunks of kChunk values,
-// so that copying an individual is a few vector moves rather than a library call.
+// so that copying an individual is a few vector moves rather than a library call. Its
+// genes number fewer than 2^32 (the constructor throws std::length_error otherwise), so
+// that 32 bits index them.
 struct Population {
   static constexpr int kChunk = 4;
   int size = 0;
