@@ -6,14 +6,15 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "frictune/optimize/genetic_algorithm.h"
+#include "mersenne_twister.h"
 
 namespace frictune::internal {
 
-using Rng = std::mt19937_64;
+// std::mt19937_64's stream, drawn faster (mersenne_twister.h).
+using Rng = MersenneTwister64;
 
 // Draws from the stream defined here rather than by std:: distributions, whose
 // algorithms differ between standard libraries: a seed gives the same run everywhere.
