@@ -62,8 +62,11 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
     box.block_costs = [&objective, branch_logs = std::move(branch_logs),
                        size = layout.size()](int count, const int* branches,
                                              const double* const* z, double* costs) {
-      thread_local std::vector<double> decoded;  // scratch, kept to spare an allocation
-      decoded.resize(static_cast<std::size_t>(count) * size);
+      // Scratch, kept to spare an allocation; it only grows, since a resize up after a
+      // smaller generation would fill the new values with zeros first.
+      thread_local std::vector<double> decoded;
+      const std::size_t needed = static_cast<std::size_t>(count) * size;
+      if (decoded.size() < needed) decoded.resize(needed);
       for (int n = 0; n < count; ++n) {
         double* p = decoded.data() + static_cast<std::size_t>(n) * size;
         for (int j = 0; j < size; ++j) p[j] = z[n][j];
