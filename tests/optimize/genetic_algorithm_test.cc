@@ -102,10 +102,7 @@ TEST(GeneticAlgorithm, ABatchedTermCostGivesTheSameSearchInOneCallAGeneration) {
     terms += count;
     for (int n = 0; n < count; ++n) costs[n] = split(blocks[n], points[n]);
   };
-  problem.block_cost = [](int, const double*) -> double {
-    ADD_FAILURE() << "the GA calls block_cost although block_costs is given";
-    return 0.0;
-  };
+  problem.block_cost = nullptr;  // the batch alone splits the cost
   GeneticAlgorithm::Options options = SmallRun();
   options.threads = 2;
   const MinimizeResult batched = GeneticAlgorithm(options).Minimize(problem);
@@ -180,9 +177,11 @@ TEST(GeneticAlgorithm, RejectsAGroupingThatDoesNotFit) {
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
   problem.block_of = {0, -1, 1};
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  // The same checks for a cost split by a batched term function alone.
   problem = SplitShiftedSphere();
   problem.block_costs = [](int, const int*, const double* const*, double*) {};
-  problem.block_cost = nullptr;  // a batch with nothing to fall back on
+  problem.block_cost = nullptr;
+  problem.block_of = {0, 1};
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
 }
 

@@ -58,7 +58,7 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
     // A generation's new terms come at once: every point is decoded first, then every
     // term evaluated, so that the exps overlap one another instead of each one delaying
     // its term. The copy is a loop of its own, which the compiler keeps inline: a call of
-    // memmove would cost more than eight values.
+    // memmove would cost more than copying a point's few values.
     box.block_costs = [&objective, branch_logs = std::move(branch_logs),
                        size = layout.size()](int count, const int* branches,
                                              const double* const* z, double* costs) {
@@ -76,11 +76,6 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
         costs[n] = objective.BlockCost(
             branches[n], decoded.data() + static_cast<std::size_t>(n) * size);
       }
-    };
-    box.block_cost = [batch = box.block_costs](int branch, const double* z) {
-      double cost;
-      batch(1, &branch, &z, &cost);
-      return cost;
     };
   }
 

@@ -24,10 +24,7 @@ void BoxProblem::Validate() const {
     }
   }
   if (!cost) throw std::invalid_argument("the problem has no cost function");
-  if (block_costs && !block_cost) {
-    throw std::invalid_argument("the problem has a batched term cost but no block_cost");
-  }
-  if (!block_cost) return;
+  if (!block_cost && !block_costs) return;
   if (block_of.size() != lower.size()) {
     std::ostringstream message;
     message << "the problem groups " << block_of.size() << " variables into cost terms, but has "
@@ -53,7 +50,7 @@ void BoxProblem::Validate() const {
 }
 
 int BoxProblem::Blocks() const {
-  if (!block_cost || block_of.empty()) return 1;
+  if ((!block_cost && !block_costs) || block_of.empty()) return 1;
   return *std::max_element(block_of.begin(), block_of.end()) + 1;
 }
 

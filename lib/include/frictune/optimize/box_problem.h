@@ -23,10 +23,11 @@ struct BoxProblem {
   // then re-evaluate only the groups a new point changed. Thread-safe, as `cost`.
   std::vector<int> block_of;
   std::function<double(int block, const double* x)> block_cost;
-  // Optional with block_cost, for terms that cost little each: many terms at once,
-  // costs[n] = block_cost(blocks[n], points[n]) for n < count, the same values. A
-  // minimiser that evaluates a whole population's new terms together calls it once
-  // rather than block_cost once a term. Thread-safe, as `cost`.
+  // Optional, instead of or beside block_cost, for terms that cost little each: many
+  // terms at once, costs[n] = the term of group blocks[n] at points[n] for n < count,
+  // the values block_cost would give. A minimiser that evaluates a whole population's new
+  // terms together calls it once rather than a term function once a term. Thread-safe,
+  // as `cost`.
   std::function<void(int count, const int* blocks, const double* const* points,
                      double* costs)>
       block_costs;
@@ -34,9 +35,8 @@ struct BoxProblem {
   int Dimension() const { return static_cast<int>(lower.size()); }
   // Number of groups: 1 when the cost is not split.
   int Blocks() const;
-  // Throws std::invalid_argument naming the first bad bound, a missing cost, a batched
-  // term cost without block_cost, or a grouping that does not cover every variable and
-  // group.
+  // Throws std::invalid_argument naming the first bad bound, a missing cost, or a
+  // grouping that does not cover every variable and group.
   void Validate() const;
 };
 
