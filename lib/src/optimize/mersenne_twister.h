@@ -6,8 +6,8 @@
 // standard library; what differs is when the work is done. std::mt19937_64 tempers each
 // output when it is drawn, a chain of a dozen dependent operations at every draw; this
 // engine tempers a whole state's outputs at once when it regenerates the state, in a loop
-// the compiler turns into vector operations, so that a draw is one load. The GA makes
-// about 8 million draws a run.
+// the compiler turns into vector operations, so that a draw is an index check and a
+// load. The GA makes about 8 million draws a run.
 
 #include <cstdint>
 #include <limits>
