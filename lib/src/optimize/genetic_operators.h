@@ -6,14 +6,15 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "frictune/optimize/genetic_algorithm.h"
+#include "mersenne_twister.h"
 
 namespace frictune::internal {
 
-using Rng = std::mt19937_64;
+// std::mt19937_64's stream, drawn faster (mersenne_twister.h).
+using Rng = MersenneTwister64;
 
 // Draws from the stream defined here rather than by std:: distributions, whose
 // algorithms differ between standard libraries: a seed gives the same run everywhere.
@@ -42,7 +43,9 @@ inline double MutationProbability(const GeneticAlgorithm::Options& options, int 
 // One subpopulation: `size` individuals of `dimension` genes, the cost terms of each
 // (`blocks` per individual, NaN until evaluated) and their sum, its cost. An
 // individual's genes and terms lie in one row, padded to whole chunks of kChunk values,
-// so that copying an individual is a few vector moves rather than a library call.
+// so that copying an individual is a few vector moves rather than a library call. Its
+// genes number fewer than 2^32 (the constructor throws std::length_error otherwise), so
+// that 32 bits index them.
 struct Population {
   static constexpr int kChunk = 4;
   int size = 0;

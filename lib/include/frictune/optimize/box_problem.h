@@ -23,6 +23,14 @@ struct BoxProblem {
   // then re-evaluate only the groups a new point changed. Thread-safe, as `cost`.
   std::vector<int> block_of;
   std::function<double(int block, const double* x)> block_cost;
+  // Optional, instead of or beside block_cost, for terms that cost little each: many
+  // terms at once, costs[n] = the term of group blocks[n] at points[n] for n < count,
+  // the values block_cost would give. A minimiser that evaluates a whole population's new
+  // terms together calls it once rather than a term function once a term. Thread-safe,
+  // as `cost`.
+  std::function<void(int count, const int* blocks, const double* const* points,
+                     double* costs)>
+      block_costs;
 
   int Dimension() const { return static_cast<int>(lower.size()); }
   // Number of groups: 1 when the cost is not split.
