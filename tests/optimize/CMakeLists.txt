@@ -1,6 +1,5 @@
 target_sources(frictune_tests PRIVATE genetic_algorithm_test.cc genetic_operators_test.cc
-                                      mersenne_twister_test.cc worker_team_test.cc
-                                      nlopt_minimizer_test.cc)
-# The operators, their random engine and the worker team are internal to the library:
-# their tests read the private headers.
+                                      worker_team_test.cc nlopt_minimizer_test.cc)
+# The operators and the worker team are internal to the library: their tests read the
+# private headers.
 target_include_directories(frictune_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/optimize)

@@ -6,15 +6,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "frictune/optimize/genetic_algorithm.h"
-#include "mersenne_twister.h"
 
 namespace frictune::internal {
 
-// std::mt19937_64's stream, drawn faster (mersenne_twister.h).
-using Rng = MersenneTwister64;
+using Rng = std::mt19937_64;
 
 // Draws from the stream defined here rather than by std:: distributions, whose
 // algorithms differ between standard libraries: a seed gives the same run everywhere.
