@@ -99,8 +99,6 @@ double VectorisedBranch::StaticCost(const StaticEffectOffsets& at, const double*
     if (at.quadratic >= 0) model += p[at.quadratic + branch_] * segment(speed_squared_);
     if (at.inertia >= 0) model += p[at.inertia] * segment(acceleration_);
     if (at.ripple >= 0) {
-      // Harmonic k + 1 from k and the first by the angle-addition formulas: one sine and
-      // one cosine a row for any number of harmonics.
       // Eigen has no vectorised sine for double; a plain loop lets the compiler take
       // each row's sine and cosine in one sincos call.
       Chunk sin1(n), cos1(n);
@@ -110,6 +108,8 @@ double VectorisedBranch::StaticCost(const StaticEffectOffsets& at, const double*
         sin1[i] = std::sin(phase);
         cos1[i] = std::cos(phase);
       }
+      // Harmonic k + 1 from k and the first by the angle-addition formulas: one sine and
+      // one cosine a row for any number of harmonics.
       Chunk sin_k = sin1, cos_k = cos1;
       Chunk ripple = p[at.ripple + 1] * sin1 + p[at.ripple + 2] * cos1;
       for (int k = 2; k <= at.harmonics; ++k) {
