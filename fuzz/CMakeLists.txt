@@ -64,6 +64,7 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/identify/position_period.cc
   ${lib}/src/identify/separable_identifier.cc
   ${lib}/src/identify/uncertainty.cc
+  ${lib}/src/identify/vectorised_branch.cc
   ${lib}/src/control/anftsm.cc
   ${lib}/src/control/nominal_model.cc
   ${lib}/src/control/nonsingular_terminal_sliding_mode.cc
