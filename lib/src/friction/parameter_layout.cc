@@ -130,7 +130,10 @@ std::vector<double> ParameterLayout::ToSearch(const std::vector<double>& params)
 }
 
 void ParameterLayout::FromSearch(const double* z, double* params) const {
-  std::copy(z, z + specs_.size(), params);
+  // A loop rather than std::copy: for a point's few values a call of memmove costs more
+  // than the copy, and the GA decodes millions of points.
+  const std::size_t size = specs_.size();
+  for (std::size_t i = 0; i < size; ++i) params[i] = z[i];
   for (int i : log_scaled_) params[i] = std::exp(z[i]);
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -47,19 +46,21 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
   // parent's branch term when it inherits that branch's genes unchanged.
   if (objective.Blocks() > 1) {
     box.block_of = layout.CostBlocks();
-    // A term reads only its own branch's parameters, so it takes the exp of only its own
-    // branch's log-scaled ones: the others stay at their search coordinates (never read).
-    std::vector<std::vector<int>> branch_logs(objective.Blocks());
-    for (int j = 0; j < layout.size(); ++j) {
-      if (layout_scales && layout[j].scale == SearchScale::kLog) {
-        branch_logs[box.block_of[j]].push_back(j);
+    // A term reads only its own branch's parameters, so it decodes only those: branch
+    // b's layout is the model's with every other branch's parameters on the linear
+    // scale, which keeps them at their search coordinates (never read) at no exp each.
+    std::vector<ParameterLayout> branch_layouts;
+    for (int branch = 0; branch < objective.Blocks(); ++branch) {
+      std::vector<ParameterSpec> specs = layout.specs();
+      for (int j = 0; j < layout.size(); ++j) {
+        if (!layout_scales || box.block_of[j] != branch) specs[j].scale = SearchScale::kLinear;
       }
+      branch_layouts.emplace_back(std::move(specs));
     }
     // A generation's new terms come at once: every point is decoded first, then every
     // term evaluated, so that the exps overlap one another instead of each one delaying
-    // its term. The copy is a loop of its own, which the compiler keeps inline: a call of
-    // memmove would cost more than copying a point's few values.
-    box.block_costs = [&objective, branch_logs = std::move(branch_logs),
+    // its term.
+    box.block_costs = [&objective, branch_layouts = std::move(branch_layouts),
                        size = layout.size()](int count, const int* branches,
                                              const double* const* z, double* costs) {
       // Scratch, kept to spare an allocation; it only grows, since a resize up after a
@@ -68,9 +69,8 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
       const std::size_t needed = static_cast<std::size_t>(count) * size;
       if (decoded.size() < needed) decoded.resize(needed);
       for (int n = 0; n < count; ++n) {
-        double* p = decoded.data() + static_cast<std::size_t>(n) * size;
-        for (int j = 0; j < size; ++j) p[j] = z[n][j];
-        for (int j : branch_logs[branches[n]]) p[j] = std::exp(z[n][j]);
+        branch_layouts[branches[n]].FromSearch(
+            z[n], decoded.data() + static_cast<std::size_t>(n) * size);
       }
       for (int n = 0; n < count; ++n) {
         costs[n] = objective.BlockCost(
