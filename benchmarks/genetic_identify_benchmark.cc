@@ -1,7 +1,8 @@
 // The genetic-algorithm identifier on the 100-sample Table 2 sweep, on 1 and 2 threads
 // and the default, beside the floor of the same number of bare cost evaluations, the
 // GA on the base model written out by hand (and all three interleaved run by run,
-// BM_GaInterleaved) and pagmo2's sga on the same problem.
+// BM_GaInterleaved), one thread against two interleaved (BM_GaScaling) and pagmo2's sga
+// on the same problem.
 //
 //   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
 //
@@ -10,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -256,6 +258,41 @@ void BM_GaInterleaved(benchmark::State& state) {
 }
 BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(kSeeds);
+
+// One thread against `threads` (0 = the default), interleaved seed by seed: run s on one
+// thread, then run s on `threads`, so that both see the same machine from one second to
+// the next. Time is the multi-thread runs'; counters per run in ms, the speed-up
+// one_ms / many_ms (ratio of the summed wall times), its median over the seeds, and
+// `same` = 1 when every pair of runs gave the same result bit for bit.
+void BM_GaScaling(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  Times one, many;
+  std::vector<double> speedups;
+  bool same = true;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const Times start = Times::Now();
+    const Fit single = RunGa(kFrictune, 1, seed);
+    const Times one_end = Times::Now();
+    const Fit multi = RunGa(kFrictune, threads, seed++);
+    const Times many_end = Times::Now();
+    one += one_end - start;
+    many += many_end - one_end;
+    speedups.push_back((one_end - start).wall / (many_end - one_end).wall);
+    same = same && single.params == multi.params && single.cost == multi.cost;
+    state.SetIterationTime((many_end - one_end).wall);
+  }
+  std::sort(speedups.begin(), speedups.end());
+  const std::size_t n = speedups.size();
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["one_ms"] = 1e3 * one.wall / runs;
+  state.counters["many_ms"] = 1e3 * many.wall / runs;
+  state.counters["speedup"] = one.wall / many.wall;
+  state.counters["speedup_median"] = 0.5 * (speedups[(n - 1) / 2] + speedups[n / 2]);
+  state.counters["same"] = same;
+}
+BENCHMARK(BM_GaScaling)->ArgName("threads")->Arg(2)->Arg(0)->UseManualTime()
+    ->Unit(benchmark::kMillisecond)->Iterations(kSeeds);
 
 #ifdef FRICTUNE_HAVE_PAGMO
 std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {
