@@ -58,6 +58,7 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/identify/bounded_least_squares.cc
   ${lib}/src/identify/bounds.cc
   ${lib}/src/identify/identifier.cc
+  ${lib}/src/identify/inertia_estimate.cc
   ${lib}/src/identify/model_data.cc
   ${lib}/src/identify/model_derivatives.cc
   ${lib}/src/identify/objective.cc

@@ -3,4 +3,4 @@ target_sources(frictune_tests PRIVATE objective_test.cc bounds_test.cc identifie
                                       model_derivatives_test.cc ceres_identifier_test.cc
                                       nlopt_identifier_test.cc uncertainty_test.cc
                                       pipeline_test.cc comparison_test.cc
-                                      effects_fit_test.cc)
+                                      effects_fit_test.cc inertia_box_test.cc)

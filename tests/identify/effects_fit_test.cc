@@ -84,6 +84,12 @@ Fit Identify(const std::string& method, const Measurements& data, const std::str
   return pipeline.Identify(data, model, scale, DefaultBounds(model, scale));
 }
 
+// The effect's size and the noise [N*m] of coverage draw `draw`, whose data are seeded
+// with 100 + draw.
+double SizeOf(int draw) { return draw % 2 == 0 ? 1.0 : 1.5; }
+double NoiseOf(int draw) { return (draw / 2) % 2 == 0 ? 0.02 : 0.05; }
+constexpr int kDraws = 10;
+
 // Coverage of the 95 % intervals over draws that vary the seed, the effect's size (x1 and
 // x1.5) and the noise (0.02 and 0.05 N*m, about 0.3 % and 0.8 % of the torque). The
 // contract, "every parameter within its interval in at least 90 % of draws", is checked in
@@ -103,15 +109,13 @@ Fit Identify(const std::string& method, const Measurements& data, const std::str
 void CheckCoverage(const std::string& effect, const std::string& method,
                    const PipelineOptions& options = PipelineOptions(), int trapped_allowed = 0) {
   const SyntheticMotion motion = MotionFor(effect);
-  constexpr int kDraws = 10;
   int pairs = 0, covered = 0, trapped = 0;
   double rms_ratio_sum = 0.0;
   std::vector<int> misses;
   std::vector<std::string> names;
   for (int draw = 0; draw < kDraws; ++draw) {
-    const double size = draw % 2 == 0 ? 1.0 : 1.5;
-    const double noise = (draw / 2) % 2 == 0 ? 0.02 : 0.05;
-    const ParameterizedModel truth = Truth(effect, motion, size);
+    const double noise = NoiseOf(draw);
+    const ParameterizedModel truth = Truth(effect, motion, SizeOf(draw));
     const Measurements data = GenerateMeasurements(truth, motion, noise, 100 + draw);
     PipelineOptions seeded = options;
     seeded.ga.seed = 7 + draw;
@@ -213,14 +217,35 @@ INSTANTIATE_TEST_SUITE_P(EveryEffect, EffectFitTest,
                                            "inertia"),
                          EffectTestName);
 
+// The inertia's default box (friction/effects/inertia.cc) on the coverage draws: at
+// least 9 times narrower than the physical +-2 tau / a_max (+-1.77 kg*m^2 here; measured
+// 9.9 times for J = 0.090, 14.7 for 0.060), and the truth in its inner half.
+TEST(InertiaBox, IsNineTimesTighterThanThePhysicalBoxOnTheCoverageDraws) {
+  const SyntheticMotion motion = MotionFor("inertia");
+  const FrictionModel model(ParseEffectList("inertia"));
+  for (int draw = 0; draw < kDraws; ++draw) {
+    const ParameterizedModel truth = Truth("inertia", motion, SizeOf(draw));
+    const DataScale scale = ScaleOf(GenerateMeasurements(truth, motion, NoiseOf(draw), 100 + draw));
+    const ParameterBounds bounds = DefaultBounds(model, scale);
+    const int i = model.Layout(scale).IndexOf("inertia");
+    const double half = 0.5 * (bounds.upper[i] - bounds.lower[i]);
+    const double centre = 0.5 * (bounds.upper[i] + bounds.lower[i]);
+    EXPECT_LE(9.0 * half, 2.0 * scale.torque / scale.max_acceleration)
+        << draw << ": [" << bounds.lower[i] << ", " << bounds.upper[i] << "]";
+    EXPECT_LE(std::abs(truth.params[i] - centre), 0.5 * half) << draw;
+  }
+}
+
 // The static effects by ga+ceres as shipped (the island GA, M = 300 over 10,000
 // generations, then Ceres): a global search, so one draw of ten may end in a local
 // minimum (the contract asks for 90 % of draws); the other nine must cover the truth.
 // Measured on these draws: one trapped for quadratic-viscous (a negative drag balanced by
-// a larger viscous term, RMS 1.31 times the noise), none for the others. Inertia is left
-// out: two draws of ten end with all four islands in the deceptive minimum of the
-// positive branch (Fc_pos = 0, vs_pos near 3.5 rad/s, RMS 3.7 times the noise), misled by
-// the inertia's wide default box (docs/effects.md); separable covers it.
+// a larger viscous term, RMS 1.31 times the noise), none for the others. Inertia needs
+// its box centred on the log's least-squares estimate (friction/effects/inertia.cc): in
+// the physical box, 10 to 15 times wider, two draws of ten end with all four islands in
+// the deceptive minimum of the positive branch (Fc_pos = 0, vs_pos near 3.5 rad/s, RMS 3.7
+// times the noise; docs/effects.md); in the estimated one none does, and the parameters
+// missed are those separable misses on the same draws, at the same values.
 class GaCeresEffectFitTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GaCeresEffectFitTest, CoversTheTruthAndReachesTheNoise) {
@@ -230,7 +255,8 @@ TEST_P(GaCeresEffectFitTest, CoversTheTruthAndReachesTheNoise) {
 
 INSTANTIATE_TEST_SUITE_P(StaticEffects, GaCeresEffectFitTest,
                          ::testing::Values("stribeck-exponent", "quadratic-viscous",
-                                           "position-ripple", "temperature", "load-dependent"),
+                                           "position-ripple", "temperature", "load-dependent",
+                                           "inertia"),
                          EffectTestName);
 
 // Two and three effects together fit to the noise, and naming them in another order gives

@@ -6,6 +6,7 @@
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/differentiate.h"
+#include "frictune/identify/inertia_estimate.h"
 #include "frictune/identify/position_period.h"
 #include "frictune/identify/objective.h"
 #include "frictune/identify/separable_identifier.h"
@@ -114,16 +115,22 @@ DataScale ScaleOf(const Measurements& data) {
   if (const auto* m = Signal(data, "load")) {
     for (double value : *m) scale.max_load = std::max(scale.max_load, std::abs(value));
   }
+  // The acceleration the inertia effect would read (PrepareModelData).
+  std::vector<double> acceleration;
   if (const auto* a = Signal(data, "acceleration")) {
-    for (double value : *a) scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
+    acceleration = *a;
   } else if (const auto* t = Signal(data, "time"); t && data.size() >= 3) {
     try {
-      for (double value : SmoothDerivative(*t, data.speed)) {
-        scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
-      }
+      acceleration = SmoothDerivative(*t, data.speed);
     } catch (const std::invalid_argument&) {
       // Not a time-ordered log: the inertia effect will say so when it is asked for.
     }
+  }
+  if (!acceleration.empty()) {
+    for (double value : acceleration) scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
+    const InertiaEstimate inertia = EstimateInertia(data.speed, acceleration, data.torque);
+    scale.inertia_estimate = inertia.value;
+    scale.inertia_standard_error = inertia.standard_error;
   }
   if (const auto* x = Signal(data, "position"); x && !x->empty()) {
     const auto [low, high] = std::minmax_element(x->begin(), x->end());

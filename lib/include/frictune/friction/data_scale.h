@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 
 namespace frictune {
@@ -14,6 +15,11 @@ struct DataScale {
   double temperature_mean = 0.0, temperature_span = 0.0;  // [degC]
   double max_load = 0.0;           // max |load| [kg]
   double max_acceleration = 0.0;   // max |acceleration| [rad/s^2]
+  // The inertia estimated from the log by linear least squares, and its standard error
+  // [kg*m^2] (identify/inertia_estimate.h); an infinite error when the acceleration is
+  // absent or cannot be told from the friction, which leaves the inertia its wide box.
+  double inertia_estimate = 0.0;
+  double inertia_standard_error = std::numeric_limits<double>::infinity();
   double position_span = 0.0;      // max - min position [rad]
   // Dominant period of the torque in position [rad] once the speed dependence is
   // removed (identify/position_period.h finds it); 0 when unknown.

@@ -35,7 +35,9 @@ void CheckModelInputs(const Measurements& data, const FrictionModel& model);
 
 // The sizes of the data that default bounds scale to (friction/data_scale.h), with the
 // dominant period of the base model's residual in position when `position` is present
-// (identify/position_period.h).
+// (identify/position_period.h), and the least-squares estimate of the inertia when the
+// log has an acceleration, recorded or differentiated from `time` as PrepareModelData
+// does (identify/inertia_estimate.h).
 DataScale ScaleOf(const Measurements& data);
 
 // Names of the effects of the library whose columns `data` has, and, for the others,
