@@ -56,6 +56,15 @@ void CheckIncreasing(const Measurements& data, const std::vector<double>& time,
   }
 }
 
+// The acceleration the inertia effect reads: the `acceleration` column, or `speed`
+// differentiated over `time` (which throws std::invalid_argument unless time increases
+// over at least 3 rows); empty when the data have neither column.
+std::vector<double> AccelerationOf(const Measurements& data) {
+  if (const auto* a = Signal(data, "acceleration")) return *a;
+  if (const auto* t = Signal(data, "time")) return SmoothDerivative(*t, data.speed);
+  return {};
+}
+
 }  // namespace
 
 void CheckModelInputs(const Measurements& data, const FrictionModel& model) {
@@ -93,7 +102,7 @@ ModelData PrepareModelData(const Measurements& data, const FrictionModel& model)
   fill("load", &FrictionSample::load, &prepared.has_load);
   fill("acceleration", &FrictionSample::acceleration, &prepared.has_acceleration);
   if (model.Has(EffectKind::kInertia) && !prepared.has_acceleration) {
-    const std::vector<double> acceleration = SmoothDerivative(*Signal(data, "time"), data.speed);
+    const std::vector<double> acceleration = AccelerationOf(data);
     for (std::size_t i = 0; i < data.size(); ++i) prepared.samples[i].acceleration = acceleration[i];
     prepared.has_acceleration = true;
   }
@@ -115,16 +124,11 @@ DataScale ScaleOf(const Measurements& data) {
   if (const auto* m = Signal(data, "load")) {
     for (double value : *m) scale.max_load = std::max(scale.max_load, std::abs(value));
   }
-  // The acceleration the inertia effect would read (PrepareModelData).
   std::vector<double> acceleration;
-  if (const auto* a = Signal(data, "acceleration")) {
-    acceleration = *a;
-  } else if (const auto* t = Signal(data, "time"); t && data.size() >= 3) {
-    try {
-      acceleration = SmoothDerivative(*t, data.speed);
-    } catch (const std::invalid_argument&) {
-      // Not a time-ordered log: the inertia effect will say so when it is asked for.
-    }
+  try {
+    acceleration = AccelerationOf(data);
+  } catch (const std::invalid_argument&) {
+    // Not a time-ordered log: the inertia effect will say so when it is asked for.
   }
   if (!acceleration.empty()) {
     for (double value : acceleration) scale.max_acceleration = std::max(scale.max_acceleration, std::abs(value));
