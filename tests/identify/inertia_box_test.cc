@@ -90,10 +90,14 @@ Box InertiaBox(const Measurements& data) {
           2.0 * scale.torque / std::max(scale.max_acceleration, 1e-6)};
 }
 
-SyntheticMotion Motion(const std::string& kind, const std::string& column) {
+// `kind` "segments+" runs the segments on the positive branch alone.
+SyntheticMotion Motion(std::string kind, const std::string& column) {
   SyntheticMotion motion;
+  const bool one_branch = kind == "segments+";
+  if (one_branch) kind = "segments";
   motion.kind = ParseMotionKind(kind);
-  motion.speeds = ParseSpeedSweep("log:0.02:5:10");
+  motion.speeds = one_branch ? std::vector<double>{0.05, 0.2, 0.5, 1.0, 2.0, 4.0}
+                             : ParseSpeedSweep("log:0.02:5:10");
   motion.samples_per_speed = 20;
   motion.sample_time = 0.01;
   motion.ramp_time = 0.2;
@@ -105,15 +109,15 @@ SyntheticMotion Motion(const std::string& kind, const std::string& column) {
 }
 
 // The truth lies in the inner half of the box (at most half the half-width from its
-// centre) on a sinusoid, constant-speed segments joined by ramps and slow reversals,
-// each with the acceleration recorded or differentiated from time, with and without
-// other effects that the estimate leaves out, for inertias of both signs, of zero, and
-// from a tenth of the default size to five times it.
+// centre; measured: at most 0.17 of it) on a sinusoid, constant-speed segments joined by
+// ramps (on both branches, and on the positive one alone) and slow reversals, each with
+// the acceleration recorded or differentiated from time, with and without other effects
+// that the estimate leaves out, for inertias of both signs, of zero, and from a tenth of
+// the default size to five times it.
 TEST(InertiaBox, ContainsTheTruthWithRoom) {
-  for (const char* kind : {"sinusoid", "segments", "reversals"}) {
+  for (const char* kind : {"sinusoid", "segments", "segments+", "reversals"}) {
     for (const char* column : {"acceleration", "time"}) {
       for (const std::string others : {"", "position-ripple", "lugre", "quadratic-viscous"}) {
-        if (others == "lugre" && std::string(kind) == "segments") continue;  // LuGre needs reversals
         const SyntheticMotion motion = Motion(kind, column);
         const std::string effects = others.empty() ? "inertia" : others + ",inertia";
         const ParameterizedModel sized =
