@@ -245,7 +245,9 @@ TEST(InertiaBox, IsNineTimesTighterThanThePhysicalBoxOnTheCoverageDraws) {
 // the physical box, 10 to 15 times wider, two draws of ten end with all four islands in
 // the deceptive minimum of the positive branch (Fc_pos = 0, vs_pos near 3.5 rad/s, RMS 3.7
 // times the noise; docs/effects.md); in the estimated one none does, and the parameters
-// missed are those separable misses on the same draws, at the same values.
+// missed are those separable misses on the same draws, at the same values. With the GA
+// seeds moved by 1000 and 2000, the estimated box left 1 and 0 draws trapped, the
+// physical one 0 and 2.
 class GaCeresEffectFitTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GaCeresEffectFitTest, CoversTheTruthAndReachesTheNoise) {
