@@ -138,6 +138,20 @@ TEST(InertiaBox, ContainsTheTruthWithRoom) {
   }
 }
 
+// `--bound inertia=LO:HI` replaces the estimated box, also one that excludes it.
+TEST(InertiaBox, AUserBoundReplacesIt) {
+  const SyntheticMotion motion = Motion("sinusoid", "acceleration");
+  const Measurements data = GenerateMeasurements(
+      WithDefaultEffects(PaperTable2Model(), ParseEffectList("inertia"), motion), motion, 0.02, 13);
+  const FrictionModel model(ParseEffectList("inertia"));
+  const DataScale scale = ScaleOf(data);
+  const int i = model.Layout(scale).IndexOf("inertia");
+  ASSERT_GT(DefaultBounds(model, scale).lower[i], -1.0);
+  const ParameterBounds bounds = DefaultBounds(model, scale, {"inertia=-3:-1"});
+  EXPECT_EQ(bounds.lower[i], -3.0);
+  EXPECT_EQ(bounds.upper[i], -1.0);
+}
+
 // A log without acceleration or time, and one whose acceleration column is all zero,
 // give no estimate: the box is the physical one, valid for the layout.
 TEST(InertiaBox, WithoutAnEstimateIsThePhysicalBox) {
