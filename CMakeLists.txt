@@ -22,6 +22,9 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# SLEEF, the vectorised sine and cosine of the position ripple, ships a pkg-config file only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 # Project-wide warnings and instruction set, applied to every target defined below.
 add_compile_options(-Wall -Wextra)

@@ -11,7 +11,7 @@ target_compile_features(frictune PUBLIC cxx_std_17)
 target_compile_definitions(frictune PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_link_libraries(frictune
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Ceres::ceres NLopt::nlopt Threads::Threads Boost::headers)
+  PRIVATE Ceres::ceres NLopt::nlopt Threads::Threads Boost::headers PkgConfig::SLEEF)
 
 # One folder per concept; each adds its own sources to the target.
 add_subdirectory(src/common)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vector_sincos.h"
+
 namespace frictune {
 namespace {
 
@@ -99,15 +101,9 @@ double VectorisedBranch::StaticCost(const StaticEffectOffsets& at, const double*
     if (at.quadratic >= 0) model += p[at.quadratic + branch_] * segment(speed_squared_);
     if (at.inertia >= 0) model += p[at.inertia] * segment(acceleration_);
     if (at.ripple >= 0) {
-      // Eigen has no vectorised sine for double; a plain loop lets the compiler take
-      // each row's sine and cosine in one sincos call.
+      const Chunk phase = segment(angle_) / p[at.ripple];
       Chunk sin1(n), cos1(n);
-      const double period = p[at.ripple];
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double phase = angle_[start + i] / period;
-        sin1[i] = std::sin(phase);
-        cos1[i] = std::cos(phase);
-      }
+      internal::SinCos(phase.data(), n, sin1.data(), cos1.data());
       // Harmonic k + 1 from k and the first by the angle-addition formulas: one sine and
       // one cosine a row for any number of harmonics.
       Chunk sin_k = sin1, cos_k = cos1;
