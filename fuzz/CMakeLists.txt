@@ -52,6 +52,8 @@ find_package(Ceres REQUIRED)  # for its Jet header only
 find_package(NLopt REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 add_library(frictune_scenarios STATIC
   ${lib}/src/data/differentiate.cc
   ${lib}/src/friction/synthetic.cc
@@ -66,6 +68,7 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/identify/separable_identifier.cc
   ${lib}/src/identify/uncertainty.cc
   ${lib}/src/identify/vectorised_branch.cc
+  ${lib}/src/identify/vector_sincos.cc
   ${lib}/src/control/anftsm.cc
   ${lib}/src/control/nominal_model.cc
   ${lib}/src/control/nonsingular_terminal_sliding_mode.cc
@@ -87,7 +90,7 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/tune/scenario_file.cc
   ${lib}/src/tune/variables.cc)
 target_link_libraries(frictune_scenarios PUBLIC frictune_parsers Eigen3::Eigen Ceres::ceres
-                      NLopt::nlopt Boost::headers Threads::Threads)
+                      NLopt::nlopt Boost::headers Threads::Threads PkgConfig::SLEEF)
 
 foreach(name csv_reader sim_config command_line fit_json tune_scenarios)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)
