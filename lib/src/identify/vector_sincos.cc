@@ -1,6 +1,7 @@
 #include "vector_sincos.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <sleef.h>
 
@@ -23,12 +24,19 @@ void SinCos(const double* phase, Eigen::Index n, double* sine, double* cosine) {
     _mm256_storeu_pd(s, r.x);
     _mm256_storeu_pd(c, r.y);
   };
-#else
+#elif defined(__SSE2__)
   constexpr Eigen::Index kLanes = 2;
   const auto sincos = [](const double* x, double* s, double* c) {
     const Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(x));
     _mm_storeu_pd(s, r.x);
     _mm_storeu_pd(c, r.y);
+  };
+#else
+  // Not x86: the C library's, a row at a time.
+  constexpr Eigen::Index kLanes = 1;
+  const auto sincos = [](const double* x, double* s, double* c) {
+    *s = std::sin(*x);
+    *c = std::cos(*x);
   };
 #endif
   Eigen::Index i = 0;
