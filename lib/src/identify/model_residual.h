@@ -5,6 +5,9 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <cstddef>
+
 #include "frictune/friction/friction_model.h"
 #include "frictune/identify/model_data.h"
 #include "frictune/identify/objective.h"
@@ -14,19 +17,30 @@ namespace frictune::internal {
 // Derivatives in passes of this many parameters.
 constexpr int kJetStride = 8;
 
-// e_I of eq. (28) for one row of a static model, on the whole parameter vector: Ceres
-// differentiates FrictionModel::Torque itself, the function the GA and NLopt evaluate.
-struct RowResidual {
+// e_I of eq. (28) for rows begin .. begin + count - 1 of a static model, on the whole
+// parameter vector: Ceres differentiates FrictionModel::Torque itself, the function the
+// GA and NLopt evaluate.
+struct RowResiduals {
   const FrictionModel* model;
-  FrictionSample sample;
-  double torque;
+  const ModelData* data;
+  std::size_t begin;
+  int count;
 
   template <typename T>
-  bool operator()(T const* const* parameters, T* residual) const {
-    residual[0] = T(torque) - model->Torque(parameters[0], sample);
+  bool operator()(T const* const* parameters, T* residuals) const {
+    for (int i = 0; i < count; ++i) {
+      residuals[i] =
+          T(data->torque[begin + i]) - model->Torque(parameters[0], data->samples[begin + i]);
+    }
     return true;
   }
 };
+
+// Rows per residual block of a static model fitted without a robust loss: Ceres's
+// overhead for a block and a call of its cost function (copying the parameters into
+// jets, allocating their arrays, checking the results) is then paid once per this many
+// rows rather than once per row.
+constexpr int kRowsPerBlock = 64;
 
 // e_I of every row, in order, for a dynamic model whose state runs along the rows.
 struct LogResiduals {
@@ -48,20 +62,23 @@ inline ceres::CostFunction* MakeLogResiduals(const FrictionModel* model, const M
   return cost;
 }
 
-// The residual blocks of `model` on `data` over the parameter block `p`: one per row for
-// a static model (so a robust loss acts on each row), one for the whole log for a
-// dynamic one. `loss` (may be null) is shared, so the problem must not own it.
+// The residual blocks of `model` on `data` over the parameter block `p`: for a static
+// model one per row when there is a robust loss (so that it acts on each row) and one per
+// kRowsPerBlock rows otherwise, for a dynamic one a block for the whole log. `loss` (may
+// be null) is shared, so the problem must not own it.
 inline void AddModelResiduals(const FrictionModel* model, const ModelData* data, double* p,
                               ceres::LossFunction* loss, ceres::Problem* problem) {
   if (model->IsDynamic()) {
     problem->AddResidualBlock(MakeLogResiduals(model, data), loss, p);
     return;
   }
-  for (std::size_t i = 0; i < data->size(); ++i) {
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<RowResidual, kJetStride>(
-        new RowResidual{model, data->samples[i], data->torque[i]});
+  const std::size_t rows = loss ? 1 : kRowsPerBlock;
+  for (std::size_t begin = 0; begin < data->size(); begin += rows) {
+    const int count = static_cast<int>(std::min(rows, data->size() - begin));
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<RowResiduals, kJetStride>(
+        new RowResiduals{model, data, begin, count});
     cost->AddParameterBlock(model->ParameterCount());
-    cost->SetNumResiduals(1);
+    cost->SetNumResiduals(count);
     problem->AddResidualBlock(cost, loss, p);
   }
 }
