@@ -17,6 +17,7 @@ TEST(ParseNumber, SaysWhatIsWrongAndLeavesTheValueAlone) {
   double value = 42.0;
   EXPECT_EQ(ParseNumber("", &value), NumberParse::kNotANumber);
   EXPECT_EQ(ParseNumber("+", &value), NumberParse::kNotANumber);
+  EXPECT_EQ(ParseNumber("+-1", &value), NumberParse::kNotANumber);
   EXPECT_EQ(ParseNumber("1.5x", &value), NumberParse::kNotANumber);
   EXPECT_EQ(ParseNumber("abc", &value), NumberParse::kNotANumber);
   EXPECT_EQ(ParseNumber("1e999", &value), NumberParse::kOutOfRange);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "frictune/identify/model_data.h"
 #include "frictune/identify/model_derivatives.h"
@@ -272,6 +273,29 @@ TEST(FrictionModelTest, OrderOfNamingDoesNotChangeTheModel) {
   EXPECT_EQ(a.ParameterNames(), b.ParameterNames());
   EXPECT_EQ(a.EffectNames(), (std::vector<std::string>{"stribeck-exponent", "quadratic-viscous",
                                                        "position-ripple"}));
+}
+
+// A model's specification is what --add reads back: the same effects with the same options,
+// to the last bit of a reference temperature taken from a data mean.
+TEST(FrictionModelTest, TheSpecificationReadsBackAsTheSameEffect) {
+  for (const double reference : {25.0, 25.123456789012345, 11111111111125.0, -273.15}) {
+    Effect temperature;
+    temperature.kind = EffectKind::kTemperature;
+    temperature.reference_temperature = reference;
+    const Effect again = ParseEffect(EffectSpecification(temperature));
+    EXPECT_EQ(again.kind, EffectKind::kTemperature);
+    EXPECT_EQ(again.reference_temperature, reference) << EffectSpecification(temperature);
+  }
+  EXPECT_EQ(EffectSpecification(ParseEffect("temperature:reference=25.3")),
+            "temperature:reference=25.3");
+  EXPECT_EQ(EffectSpecification(ParseEffect("position-ripple:harmonics=3")),
+            "position-ripple:harmonics=3");
+  EXPECT_EQ(EffectSpecification(ParseEffect("position-ripple:harmonics=2")), "position-ripple");
+}
+
+TEST(FrictionModelTest, AReferenceBelowAbsoluteZeroIsRefused) {
+  EXPECT_THROW(ParseEffect("temperature:reference=-300"), std::invalid_argument);
+  EXPECT_NO_THROW(ParseEffect("temperature:reference=-40"));
 }
 
 }  // namespace

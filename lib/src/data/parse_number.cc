@@ -9,7 +9,10 @@ namespace frictune {
 NumberParse ParseNumber(std::string_view text, double* value) {
   const char* begin = text.data();
   const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;  // from_chars does not take a leading '+'
+  if (begin != end && *begin == '+') {
+    ++begin;  // from_chars does not take a leading '+'; nor is "+-1" a number
+    if (begin != end && *begin == '-') return NumberParse::kNotANumber;
+  }
   double parsed = 0.0;
   const auto [rest, error] = std::from_chars(begin, end, parsed);
   if (error == std::errc::result_out_of_range) return NumberParse::kOutOfRange;

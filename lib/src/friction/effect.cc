@@ -1,5 +1,6 @@
 #include "frictune/friction/effect.h"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +15,8 @@
 
 namespace frictune {
 namespace {
+
+constexpr double kAbsoluteZeroCelsius = -273.15;
 
 std::string LibraryNames() {
   std::string names;
@@ -40,6 +43,12 @@ void ApplyOption(const std::string& specification, const std::string& option, Ef
     return;
   }
   if (effect->kind == EffectKind::kTemperature && key == "reference") {
+    if (value < kAbsoluteZeroCelsius) {
+      throw std::invalid_argument("effect '" + specification +
+                                  "': reference is a temperature in degC, above absolute zero "
+                                  "(-273.15), while " + option.substr(equals + 1) +
+                                  " was given");
+    }
     effect->reference_temperature = value;
     return;
   }
@@ -135,9 +144,10 @@ std::string EffectSpecification(const Effect& effect) {
   std::string text = InfoOf(effect.kind).name;
   char separator = ':';
   for (const auto& [name, value] : EffectOptions(effect)) {
+    // The shortest text that reads back as the same double.
     char number[32];
-    std::snprintf(number, sizeof number, "%.10g", value);
-    text += separator + name + "=" + number;
+    const std::to_chars_result written = std::to_chars(number, number + sizeof number, value);
+    text += separator + name + "=" + std::string(number, written.ptr);
     separator = ',';
   }
   return text;

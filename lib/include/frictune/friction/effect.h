@@ -53,7 +53,8 @@ std::vector<Effect> ParseEffectList(const std::string& list);
 // ("harmonics", K) for a ripple of K != 2, ("reference", T0) for a temperature effect
 // whose reference is set.
 std::vector<std::pair<std::string, double>> EffectOptions(const Effect& effect);
-// The specification ParseEffect reads back, "NAME[:option=value,...]" with EffectOptions.
+// The specification ParseEffect reads back as the same effect, "NAME[:option=value,...]"
+// with EffectOptions, each value in the shortest text that gives the same double.
 std::string EffectSpecification(const Effect& effect);
 
 }  // namespace frictune
