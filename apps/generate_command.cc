@@ -8,6 +8,7 @@
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/parse_number.h"
 #include "frictune/data/speed_sweep.h"
+#include "frictune/friction/effects/temperature.h"
 #include "frictune/friction/model_json.h"
 #include "frictune/friction/synthetic.h"
 #include "frictune/report/output_file.h"
@@ -64,6 +65,12 @@ void ParseTemperature(const std::string& text, SyntheticMotion* motion) {
   motion->temperature_end = colon == std::string::npos
                                 ? motion->temperature_start
                                 : NumberOf(text, text.substr(colon + 1));
+  for (const double temperature : {motion->temperature_start, motion->temperature_end}) {
+    if (temperature <= effects::Temperature::kAbsoluteZero) {
+      throw std::invalid_argument("'" + text +
+                                  "': temperatures are in degC, above absolute zero (-273.15)");
+    }
+  }
 }
 
 std::vector<double> ParseLoads(const std::string& text) {

@@ -278,7 +278,7 @@ TEST(FrictionModelTest, OrderOfNamingDoesNotChangeTheModel) {
 // A model's specification is what --add reads back: the same effects with the same options,
 // to the last bit of a reference temperature taken from a data mean.
 TEST(FrictionModelTest, TheSpecificationReadsBackAsTheSameEffect) {
-  for (const double reference : {25.0, 25.123456789012345, 11111111111125.0, -273.15}) {
+  for (const double reference : {25.0, 25.123456789012345, 11111111111125.0, -40.5}) {
     Effect temperature;
     temperature.kind = EffectKind::kTemperature;
     temperature.reference_temperature = reference;
@@ -293,8 +293,9 @@ TEST(FrictionModelTest, TheSpecificationReadsBackAsTheSameEffect) {
   EXPECT_EQ(EffectSpecification(ParseEffect("position-ripple:harmonics=2")), "position-ripple");
 }
 
-TEST(FrictionModelTest, AReferenceBelowAbsoluteZeroIsRefused) {
+TEST(FrictionModelTest, AReferenceAtOrBelowAbsoluteZeroIsRefused) {
   EXPECT_THROW(ParseEffect("temperature:reference=-300"), std::invalid_argument);
+  EXPECT_THROW(ParseEffect("temperature:reference=-273.15"), std::invalid_argument);
   EXPECT_NO_THROW(ParseEffect("temperature:reference=-40"));
 }
 

@@ -101,5 +101,28 @@ TEST_F(Table2Pipeline, AnEffectWhoseColumnIsMissingIsADataErrorNamingBoth) {
   }
 }
 
+// A logger's missing-value code in the temperature column is refused, with its line,
+// rather than fitted as a reading 1000 degrees below the others.
+TEST_F(Table2Pipeline, ATemperatureAtOrBelowAbsoluteZeroIsADataErrorNamingItsLine) {
+  const FrictionModel temperature(ParseEffectList("temperature"));
+  Measurements data = data_;
+  std::vector<double>& column = data.signals["temperature"];
+  for (std::size_t i = 0; i < data.size(); ++i) column.push_back(20.0 + 0.1 * i);
+  EXPECT_NO_THROW(CheckModelInputs(data, temperature));
+  column[7] = -999.0;
+  try {
+    CheckModelInputs(data, temperature);
+    FAIL() << "no exception";
+  } catch (const DataError& error) {
+    const std::string expected = ":" + std::to_string(data.line[7]) +
+                                 ": temperature -999 degC is at or below absolute zero";
+    EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+  }
+  column[7] = -273.15;
+  EXPECT_THROW(CheckModelInputs(data, temperature), DataError);
+  // Without the temperature effect the column is not read.
+  EXPECT_NO_THROW(CheckModelInputs(data, FrictionModel()));
+}
+
 }  // namespace
 }  // namespace frictune

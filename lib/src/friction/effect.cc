@@ -16,8 +16,6 @@
 namespace frictune {
 namespace {
 
-constexpr double kAbsoluteZeroCelsius = -273.15;
-
 std::string LibraryNames() {
   std::string names;
   for (const auto& info : EffectLibrary()) names += (names.empty() ? "" : ", ") + info.name;
@@ -43,7 +41,7 @@ void ApplyOption(const std::string& specification, const std::string& option, Ef
     return;
   }
   if (effect->kind == EffectKind::kTemperature && key == "reference") {
-    if (value < kAbsoluteZeroCelsius) {
+    if (value <= effects::Temperature::kAbsoluteZero) {
       throw std::invalid_argument("effect '" + specification +
                                   "': reference is a temperature in degC, above absolute zero "
                                   "(-273.15), while " + option.substr(equals + 1) +

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/differentiate.h"
+#include "frictune/friction/effects/temperature.h"
 #include "frictune/identify/inertia_estimate.h"
 #include "frictune/identify/position_period.h"
 #include "frictune/identify/objective.h"
@@ -65,6 +67,23 @@ std::vector<double> AccelerationOf(const Measurements& data) {
   return {};
 }
 
+// A temperature at or below absolute zero is no reading in degC (often a logger's code for
+// a missing value, such as -999).
+void CheckTemperatures(const Measurements& data) {
+  const std::vector<double>& temperature = *Signal(data, "temperature");
+  for (std::size_t i = 0; i < temperature.size(); ++i) {
+    if (!(temperature[i] > effects::Temperature::kAbsoluteZero)) {
+      const int line = i < data.line.size() ? data.line[i] : 0;
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", temperature[i]);
+      throw DataError(data.source + (line > 0 ? ":" + std::to_string(line) : "") +
+                      ": temperature " + value +
+                      " degC is at or below absolute zero (-273.15 degC): the column is read "
+                      "in degC, and a logger's code for a missing value must be removed");
+    }
+  }
+}
+
 }  // namespace
 
 void CheckModelInputs(const Measurements& data, const FrictionModel& model) {
@@ -77,6 +96,7 @@ void CheckModelInputs(const Measurements& data, const FrictionModel& model) {
       }
     }
   }
+  if (model.Has(EffectKind::kTemperature)) CheckTemperatures(data);
   if (model.IsDynamic()) CheckIncreasing(data, *Signal(data, "time"), "lugre");
   if (model.Has(EffectKind::kInertia) && !Signal(data, "acceleration")) {
     CheckIncreasing(data, *Signal(data, "time"), "inertia (differentiating speed over time)");

@@ -16,6 +16,9 @@ namespace frictune::effects {
 // on both branches. A gearbox's oil thins as it warms, so the viscous term falls.
 // Parameters: kc_temp [N*m/degC], kv_temp [N*m*s/(rad*degC)].
 struct Temperature {
+  // No temperature, the reference's or a sample's, lies at or below it.
+  static constexpr double kAbsoluteZero = -273.15;  // [degC]
+
   static EffectInfo Info();
   static std::vector<ParameterSpec> Parameters(const Effect& effect, const DataScale& scale);
 
