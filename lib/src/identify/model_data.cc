@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "frictune/data/csv_reader.h"
+#include "frictune/data/csv_text.h"
 #include "frictune/data/differentiate.h"
 #include "frictune/friction/effects/temperature.h"
 #include "frictune/identify/inertia_estimate.h"
@@ -45,15 +46,20 @@ std::string Readable(const std::string& columns) {
   return "'" + text + "'";
 }
 
+// The file line of row `row` (0, which ThrowDataError leaves out, for data built in
+// memory).
+int LineOf(const Measurements& data, std::size_t row) {
+  return row < data.line.size() ? data.line[row] : 0;
+}
+
 void CheckIncreasing(const Measurements& data, const std::vector<double>& time,
                      const std::string& effect) {
   for (std::size_t i = 1; i < time.size(); ++i) {
     if (!(time[i] > time[i - 1])) {
-      const int line = i < data.line.size() ? data.line[i] : 0;
-      throw DataError(data.source + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
-                      effect + " needs a time-ordered log, but time does not increase here (" +
-                      std::to_string(time[i]) + " s after " + std::to_string(time[i - 1]) +
-                      " s)");
+      ThrowDataError(data.source, LineOf(data, i), 0,
+                     effect + " needs a time-ordered log, but time does not increase here (" +
+                         std::to_string(time[i]) + " s after " + std::to_string(time[i - 1]) +
+                         " s)");
     }
   }
 }
@@ -73,13 +79,13 @@ void CheckTemperatures(const Measurements& data) {
   const std::vector<double>& temperature = *Signal(data, "temperature");
   for (std::size_t i = 0; i < temperature.size(); ++i) {
     if (!(temperature[i] > effects::Temperature::kAbsoluteZero)) {
-      const int line = i < data.line.size() ? data.line[i] : 0;
       char value[32];
       std::snprintf(value, sizeof value, "%g", temperature[i]);
-      throw DataError(data.source + (line > 0 ? ":" + std::to_string(line) : "") +
-                      ": temperature " + value +
-                      " degC is at or below absolute zero (-273.15 degC): the column is read "
-                      "in degC, and a logger's code for a missing value must be removed");
+      ThrowDataError(data.source, LineOf(data, i), 0,
+                     std::string("temperature ") + value +
+                         " degC is at or below absolute zero (-273.15 degC): the column is "
+                         "read in degC, and a logger's code for a missing value must be "
+                         "removed");
     }
   }
 }
