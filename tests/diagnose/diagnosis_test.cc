@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "frictune/diagnose/diagnosis_json.h"
 #include "hidden_effect_data.h"
@@ -137,6 +140,29 @@ TEST(Diagnose, ReportsWhereTheBaseModelFailsInWordsAndNumbers) {
   EXPECT_TRUE(json["candidates"][0].contains("rms"));
   EXPECT_FALSE(json["remaining_structure"].get<bool>());
   EXPECT_TRUE(json["structure"]["tests"][0].contains("bins"));
+}
+
+// A rejected candidate's verdict gives the change it made in its own direction, "falls by
+// x" or "rises by x" with x >= 0, and the rule it missed.
+TEST(Diagnose, ARejectedCandidateSaysWhetherItsBicFellOrRose) {
+  int fell = 0, rose = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Measurements data = GenerateMeasurements(PaperTable2Model(), Sweep(), 0.02, seed);
+    const Diagnosis d = Diagnose(data, FrictionModel(), DiagnoseOptions{});
+    ASSERT_FALSE(d.candidates.empty());
+    for (const CandidateResult& c : d.candidates) {
+      // Nothing is hidden, so no candidate earns its parameters' BIC penalty.
+      ASSERT_LT(c.delta_bic, DiagnoseOptions{}.bic_margin) << "seed " << seed << ", " << c.name;
+      (c.delta_bic >= 0.0 ? fell : rose) += 1;
+      const std::string expected = (c.delta_bic >= 0.0 ? "BIC falls by " : "BIC rises by ") +
+                                   FormatNumber(std::abs(c.delta_bic)) +
+                                   "; it must fall by 10 or more";
+      EXPECT_EQ(c.verdict, expected) << "seed " << seed << ", " << c.name;
+    }
+  }
+  // Small falls and rises both occur over these draws, so both wordings were checked.
+  EXPECT_GT(fell, 0);
+  EXPECT_GT(rose, 0);
 }
 
 TEST(DiagnoseOptions, RejectBadSettings) {

@@ -154,6 +154,13 @@ double RmsOf(const std::vector<double>& residuals, const std::vector<std::size_t
 
 std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
 
+// "falls by X" or, for a negative fall, "rises by -X": a verdict never asks its reader to
+// read a negative fall.
+template <typename Format>
+std::string FallOf(double fall, Format format) {
+  return fall >= 0.0 ? "falls by " + format(fall) : "rises by " + format(-fall);
+}
+
 }  // namespace
 
 void DiagnoseOptions::Validate() const {
@@ -242,10 +249,12 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
     std::string why;
     c.identified = EffectIdentified(c.score, current, &why);
     if (c.delta_bic < options.bic_margin) {
-      c.verdict = "BIC falls by " + FormatNumber(c.delta_bic) + ", less than " + FormatNumber(options.bic_margin);
+      c.verdict = "BIC " + FallOf(c.delta_bic, [](double x) { return FormatNumber(x); }) +
+                  "; it must fall by " + FormatNumber(options.bic_margin) + " or more";
     } else if (c.held_out_gain < options.held_out_margin) {
-      c.verdict = "held-out RMS falls by " + Percent(c.held_out_gain) + ", less than " +
-                  Percent(options.held_out_margin);
+      c.verdict = "held-out RMS " +
+                  FallOf(c.held_out_gain, Percent) +
+                  "; it must fall by " + Percent(options.held_out_margin) + " or more";
     } else if (!c.identified) {
       c.verdict = why;
     } else {
