@@ -138,18 +138,73 @@ TEST(Uncertainty, FlagsAParameterOnABoundAndABranchWithoutData) {
   }
 }
 
-TEST(Uncertainty, NamesTheParametersOfARankDeficientBranch) {
-  // A Stribeck speed at the bottom of its box puts the dip below every measured speed:
-  // exp(-(v/vs)^2) vanishes at all rows, so Fs and vs have no effect on the fit.
+TEST(Uncertainty, NamesTheParametersOfARankDeficientBranchAndEstimatesTheOthers) {
+  // A Stribeck speed far below its box puts the dip below every measured speed:
+  // exp(-(v/vs)^2) vanishes at all rows, so Fs_pos and vs_pos have no effect on the fit.
   const Measurements data = Sweep("log:0.02:5:50", 4);
   const ParameterBounds bounds = BoundsOf(data);
   std::vector<double> params = FitExactly(data, bounds).params;
   params[StribeckParameters::kVsPos] = 0.5 * bounds.lower[StribeckParameters::kVsPos] +
                                        0.5 * 0.003;
   const FitUncertainty u = Estimate(data, params, bounds);
-  const std::string& reason = u.parameters[StribeckParameters::kFcPos].reason;
-  EXPECT_NE(reason.find("rank deficient"), std::string::npos) << reason;
-  EXPECT_NE(reason.find("Fs_pos"), std::string::npos) << reason;
+  for (int i : {StribeckParameters::kFsPos, StribeckParameters::kVsPos}) {
+    const std::string& reason = u.parameters[i].reason;
+    EXPECT_FALSE(u.parameters[i].well_identified) << Names()[i];
+    EXPECT_NE(reason.find("rank deficient"), std::string::npos) << Names()[i] << ": " << reason;
+    EXPECT_NE(reason.find(Names()[i]), std::string::npos) << reason;
+  }
+  // The branch's Coulomb level and viscous slope are still seen by the data: their
+  // standard errors are those of the two columns alone, s^2 (J_f^T J_f)^-1, with Fs_pos
+  // and vs_pos held fixed.
+  const Eigen::MatrixXd jacobian =
+      ModelDerivatives(FrictionModel(), PrepareModelData(data, FrictionModel()))
+          .ResidualJacobian(params.data());
+  Eigen::MatrixXd free(jacobian.rows(), 2);
+  free << jacobian.col(StribeckParameters::kFcPos), jacobian.col(StribeckParameters::kSigmaPos);
+  const Eigen::MatrixXd covariance = u.residual_variance * (free.transpose() * free).inverse();
+  const int kept[2] = {StribeckParameters::kFcPos, StribeckParameters::kSigmaPos};
+  for (int k = 0; k < 2; ++k) {
+    const ParameterUncertainty& p = u.parameters[kept[k]];
+    ASSERT_TRUE(p.well_identified) << Names()[kept[k]] << ": " << p.reason;
+    EXPECT_NEAR(p.standard_error, std::sqrt(covariance(k, k)), 1e-6 * std::sqrt(covariance(k, k)));
+  }
+}
+
+// Whether a parameter is identified cannot depend on the units of the torque: the same
+// sweep (speeds to 40 rad/s) in N*m and in units of 0.1 mN*m (the size of a small
+// drive's friction, measured at the motor), where the drag term's Jacobian column is
+// about 10^7 times the Stribeck exponent's, gets the same flags, and standard errors
+// scaled with the unit.
+TEST(Uncertainty, TheFlagsDoNotDependOnTheTorqueUnit) {
+  const FrictionModel model(ParseEffectList("stribeck-exponent,quadratic-viscous"));
+  Measurements newton_metres = Sweep("log:0.02:40:50", 6);
+  Measurements small = newton_metres;
+  for (double& torque : small.torque) torque *= 1e-4;
+  // Parameters of N*m (Coulomb and static levels, viscous and drag coefficients) scale
+  // with the torque; the Stribeck speeds and exponents do not.
+  std::vector<double> params = testing::Table2Vector();
+  params.insert(params.end(), {2.0, 2.0, 0.0, 0.0});
+  std::vector<double> unit(params.size(), 1.0);
+  for (int i : {0, 1, 3, 4, 5, 7, 10, 11}) unit[i] = 1e-4;
+  std::vector<double> scaled = params;
+  for (std::size_t i = 0; i < params.size(); ++i) scaled[i] *= unit[i];
+  const FitUncertainty a = EstimateUncertainty(model, PrepareModelData(newton_metres, model), params,
+                                               DefaultBounds(model, ScaleOf(newton_metres)));
+  const FitUncertainty b = EstimateUncertainty(model, PrepareModelData(small, model), scaled,
+                                               DefaultBounds(model, ScaleOf(small)));
+  const std::vector<std::string> names = model.ParameterNames();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    EXPECT_EQ(a.parameters[i].well_identified, b.parameters[i].well_identified)
+        << names[i] << ": " << a.parameters[i].reason << " / " << b.parameters[i].reason;
+    if (a.parameters[i].well_identified && b.parameters[i].well_identified) {
+      const double ratio = b.parameters[i].standard_error / a.parameters[i].standard_error;
+      EXPECT_NEAR(ratio, unit[i], 1e-6 * unit[i]) << names[i];
+    }
+  }
+  // Every parameter is identified, the exponents and drag coefficients included.
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    EXPECT_TRUE(b.parameters[i].well_identified) << names[i] << ": " << b.parameters[i].reason;
+  }
 }
 
 TEST(Uncertainty, FlagsATemperatureCoefficientOnDataAtOneTemperatureInWords) {

@@ -72,17 +72,27 @@ std::string BoundReason(const std::vector<double>& params, const ParameterBounds
          "not apply (it is held fixed for the other parameters' covariance)";
 }
 
-// When the free columns of the Jacobian are (numerically) dependent, the reason naming
-// the parameters along the direction the data do not see; empty otherwise.
-std::string RankDeficiency(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
-                           const ParameterLayout& layout, const std::vector<int>& free) {
+// The parameters along the direction of the free Jacobian columns the data do not see,
+// and the reason in words; no parameters when the columns are independent.
+struct RankDeficiency {
+  std::vector<int> parameters;
+  std::string reason;
+};
+
+RankDeficiency RankDeficiencyOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
+                                const ParameterLayout& layout, const std::vector<int>& free) {
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double ratio = sigma[0] > 0.0 ? sigma[sigma.size() - 1] / sigma[0] : 0.0;
   if (sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition) return {};
+  // A unit vector of at most 64 components has one above kNullDirectionShare.
   const Eigen::VectorXd direction = svd.matrixV().col(sigma.size() - 1);
+  RankDeficiency deficiency;
   std::vector<std::string> names;
   for (std::size_t c = 0; c < free.size(); ++c) {
-    if (std::abs(direction[c]) > kNullDirectionShare) names.push_back(layout[free[c]].name);
+    if (std::abs(direction[c]) > kNullDirectionShare) {
+      deficiency.parameters.push_back(free[c]);
+      names.push_back(layout[free[c]].name);
+    }
   }
   std::string what = "the data do not constrain " + names[0];
   if (names.size() > 1) {
@@ -92,8 +102,10 @@ std::string RankDeficiency(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
     }
     what += " apart";
   }
-  return "rank deficient: " + what + " (reciprocal condition number of J^T J " +
-         Format("%.2g", ratio * ratio) + ", below 1e-14)";
+  deficiency.reason = "rank deficient: " + what + " (reciprocal condition number of J^T J, " +
+                      "columns scaled to unit norm, " + Format("%.2g", ratio * ratio) +
+                      ", below 1e-14; held fixed for the other parameters' covariance)";
+  return deficiency;
 }
 
 // Parameters that cannot be zero are judged against their value too; an effect's
@@ -171,34 +183,54 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
              free.end());
   if (free.empty()) return result;
 
+  // The Jacobian's columns are scaled to unit norm before the decomposition, so that
+  // whether J^T J is rank deficient, and along which direction, does not depend on the
+  // parameters' units (a Coulomb level in N*m beside a drag coefficient in
+  // N*m*s^2/rad^2); a column of zeros keeps its scale of one. The covariance is the same:
+  // (J^T J)^-1 = D^-1 (J_s^T J_s)^-1 D^-1 with J_s = J D^-1.
   const Eigen::MatrixXd jacobian = ModelDerivatives(model, data).ResidualJacobian(params.data());
-  Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
-  for (std::size_t c = 0; c < free.size(); ++c) columns.col(c) = jacobian.col(free[c]);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(columns, Eigen::ComputeThinV);
-  const std::string deficiency = RankDeficiency(svd, layout, free);
-  if (!deficiency.empty()) {
-    for (int i : free) result.parameters[i].reason = deficiency;
-    return result;
-  }
-  // (J^T J)^-1 = V S^-2 V^T over the free parameters.
-  const Eigen::MatrixXd& V = svd.matrixV();
-  const Eigen::VectorXd inverse_squares = svd.singularValues().array().square().inverse();
-  for (std::size_t c = 0; c < free.size(); ++c) {
-    const int i = free[c];
-    ParameterUncertainty& u = result.parameters[i];
-    const double variance = (V.row(c).array().square() * inverse_squares.transpose().array()).sum();
-    u.standard_error = std::sqrt(result.residual_variance * variance);
-    const double half_width = result.t_quantile * u.standard_error;
-    if (!std::isfinite(half_width) ||
-        (CannotBeZero(layout[i], i) && 2.0 * half_width > std::abs(params[i]))) {
-      u.reason = "its 95 % interval (+-" + Format("%.3g", half_width) +
-                 ") is wider than the value " + Format("%.6g", params[i]) +
-                 " itself: the data barely constrain it";
+  // A rank-deficient J^T J flags the parameters along the direction the data do not see,
+  // holds them fixed, and tries the others again.
+  for (;;) {
+    Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
+    Eigen::VectorXd scales(static_cast<Eigen::Index>(free.size()));
+    for (std::size_t c = 0; c < free.size(); ++c) {
+      const double norm = jacobian.col(free[c]).norm();
+      scales[c] = norm > 0.0 ? 1.0 / norm : 1.0;
+      columns.col(c) = jacobian.col(free[c]) * scales[c];
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(columns, Eigen::ComputeThinV);
+    const RankDeficiency deficiency = RankDeficiencyOf(svd, layout, free);
+    if (!deficiency.parameters.empty()) {
+      for (int i : deficiency.parameters) result.parameters[i].reason = deficiency.reason;
+      free.erase(std::remove_if(free.begin(), free.end(),
+                                [&](int i) { return !result.parameters[i].reason.empty(); }),
+                 free.end());
+      if (free.empty()) return result;
       continue;
     }
-    u.well_identified = true;
-    u.lower = params[i] - half_width;
-    u.upper = params[i] + half_width;
+    // (J_s^T J_s)^-1 = V S^-2 V^T over the free parameters.
+    const Eigen::MatrixXd& V = svd.matrixV();
+    const Eigen::VectorXd inverse_squares = svd.singularValues().array().square().inverse();
+    for (std::size_t c = 0; c < free.size(); ++c) {
+      const int i = free[c];
+      ParameterUncertainty& u = result.parameters[i];
+      const double variance = scales[c] * scales[c] *
+          (V.row(c).array().square() * inverse_squares.transpose().array()).sum();
+      u.standard_error = std::sqrt(result.residual_variance * variance);
+      const double half_width = result.t_quantile * u.standard_error;
+      if (!std::isfinite(half_width) ||
+          (CannotBeZero(layout[i], i) && 2.0 * half_width > std::abs(params[i]))) {
+        u.reason = "its 95 % interval (+-" + Format("%.3g", half_width) +
+                   ") is wider than the value " + Format("%.6g", params[i]) +
+                   " itself: the data barely constrain it";
+        continue;
+      }
+      u.well_identified = true;
+      u.lower = params[i] - half_width;
+      u.upper = params[i] + half_width;
+    }
+    break;
   }
   return result;
 }

@@ -40,8 +40,10 @@ struct FitUncertainty {
 //     fixed and the others' covariance is conditional on it);
 //   - its branch has no more distinct speeds than free parameters (an exact fit that no
 //     sample checks);
-//   - J^T J is rank deficient (reciprocal condition number below 1e-14), naming the
-//     parameters that trade off along the direction the data do not see;
+//   - J^T J, its columns scaled to unit norm so that the judgement does not depend on
+//     the parameters' units, is rank deficient (reciprocal condition number below
+//     1e-14): the parameters along the direction the data do not see are named, held
+//     fixed, and the others' covariance is computed again without them;
 //   - its 95 % interval is wider than the value itself, for a parameter whose true size
 //     cannot be zero (an effect's coefficient may well be zero: it is judged by its
 //     interval alone).
