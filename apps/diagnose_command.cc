@@ -83,8 +83,10 @@ void PrintDiagnosis(const Diagnosis& d) {
       }
     }
   } else if (!d.indistinguishable.empty()) {
-    std::cout << "nothing named: these fit equally well and the data cannot tell them apart:";
-    for (const std::string& e : d.indistinguishable) std::cout << ' ' << e << ';';
+    std::cout << "nothing named: the data cannot tell these apart:";
+    for (std::size_t k = 0; k < d.indistinguishable.size(); ++k) {
+      std::cout << (k == 0 ? " " : "; ") << d.indistinguishable[k];
+    }
     std::cout << '\n';
   } else {
     std::cout << "no effect of the library is missing (missing_effect null)\n";
