@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <ceres/jet.h>
+
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "frictune/friction/friction_model.h"
 #include "test_support.h"
@@ -17,6 +21,29 @@ double Torque(const StribeckParameters& p, double speed) { return testing::BaseT
 // Values worked by hand from eq. (25) in the sign convention of stribeck.h, e.g. at
 // v = 0.5: (0.5/0.366)^2 = 1.866284, exp(-1.866284) = 0.154690,
 // 7.2401 + (6.0127 - 7.2401) * 0.154690 + 0.946 * 0.5 = 7.523224.
+// ExpOfMinus skips exp where it underflows: it must be exp(-x) bit for bit on both sides
+// of its threshold, and a Jet's derivative must be exp's too.
+TEST(Stribeck, ExpOfMinusIsExpOfMinusXBitForBit) {
+  for (double x : {0.0, 1e-300, 0.5, 700.0, 744.0, 744.4, 744.5, 745.0, 745.1, 745.13, 745.2,
+                   745.9, 746.0, 746.0000001, 747.0, 1e4, 1e300,
+                   std::numeric_limits<double>::infinity()}) {
+    const double expected = std::exp(-x);
+    const double got = ExpOfMinus(x);
+    EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << "x = " << x << ": " << got;
+  }
+  EXPECT_TRUE(std::isnan(ExpOfMinus(std::numeric_limits<double>::quiet_NaN())));
+  for (double x : {3.0, 745.0, 746.5, 800.0}) {
+    using Jet = ceres::Jet<double, 2>;
+    Jet jet(x, 0);
+    jet.v[1] = 2.0;
+    const Jet got = ExpOfMinus(jet);
+    const Jet expected = ceres::exp(-jet);
+    EXPECT_EQ(got.a, expected.a) << x;
+    EXPECT_EQ(got.v[0], expected.v[0]) << x;  // d/dx exp(-x) = -exp(-x), zero beyond 746
+    EXPECT_EQ(got.v[1], expected.v[1]) << x;
+  }
+}
+
 TEST(Stribeck, MatchesHandComputedValuesOnBothBranches) {
   EXPECT_NEAR(Torque(kTable2, 0.5), 7.523224434660001, 1e-12);
   EXPECT_NEAR(Torque(kTable2, -0.5), -6.263823124596881, 1e-12);

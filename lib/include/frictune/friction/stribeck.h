@@ -78,15 +78,26 @@ StribeckTerms<T> StribeckBranch(const T* x, double speed) {
   return terms;
 }
 
+// exp(-x) for x >= 0 (a double or a Jet). Beyond x = 746 it is exactly zero in double
+// (below half the smallest subnormal), value and derivatives, and returns that zero
+// without calling exp, whose underflow takes libm's slow path that reports it: a
+// Stribeck term at speeds far above vs and a LuGre bristle settled within a sample
+// reach it at every row.
+template <typename T>
+T ExpOfMinus(const T& x) {
+  using std::exp;
+  constexpr double kUnderflow = 746.0;
+  return x > kUnderflow ? T(0.0) : exp(-x);
+}
+
 // The Stribeck curve's magnitude g(v) = Fc + (Fs - Fc) exp(-(|v|/vs)^delta) [N*m]: the
 // steady sliding friction without the viscous term, eq. (25).
 template <typename T>
 T StribeckMagnitude(const StribeckTerms<T>& terms, double speed) {
-  using std::exp;
   using std::pow;
   const T ratio = T(std::abs(speed)) / terms.stribeck_speed;
   const T shape = terms.shaped ? pow(ratio, terms.exponent) : ratio * ratio;
-  return terms.coulomb + (terms.breakaway - terms.coulomb) * exp(-shape);
+  return terms.coulomb + (terms.breakaway - terms.coulomb) * ExpOfMinus(shape);
 }
 
 // Steady-state friction torque [N*m] of eq. (25): sgn(v) g(v) + sigma v.

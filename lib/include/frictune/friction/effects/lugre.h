@@ -37,7 +37,6 @@ struct Lugre {
   template <typename T>
   static T Torque(const T* p, const StribeckTerms<T>& terms, const FrictionSample& sample,
                   LugreState<T>* state) {
-    using std::exp;
     const double v = sample.speed;
     const T& sigma0 = p[0];
     const T& sigma1 = p[1];
@@ -46,7 +45,7 @@ struct Lugre {
     const T steady = terms.direction * g / sigma0;
     T z = steady;
     if (state && state->started && v != 0.0) {
-      z = steady + (state->z - steady) * exp(-rate * (sample.time - state->time));
+      z = steady + (state->z - steady) * ExpOfMinus(rate * (sample.time - state->time));
     } else if (state && state->started) {
       z = state->z;  // at rest the bristles hold their deflection
     }
