@@ -14,15 +14,22 @@ enum class State { kFree, kLower, kUpper };
 // Minimises over the free variables with the others held: G_FF x_F = g_F - G_FB x_B.
 Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
                           const std::vector<State>& state, const Eigen::VectorXd& x) {
-  std::vector<int> free;
+  // Work arrays and the decomposition, kept per thread: a profile evaluation of the
+  // separable solver solves a few of these small systems, whose allocations would
+  // otherwise cost more than the arithmetic.
+  thread_local std::vector<int> free;
+  thread_local Eigen::MatrixXd Gff;
+  thread_local Eigen::VectorXd rhs;
+  thread_local Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
+  free.clear();
   for (int i = 0; i < static_cast<int>(state.size()); ++i) {
     if (state[i] == State::kFree) free.push_back(i);
   }
   Eigen::VectorXd target = x;
   if (free.empty()) return target;
   const int n = static_cast<int>(free.size());
-  Eigen::MatrixXd Gff(n, n);
-  Eigen::VectorXd rhs(n);
+  Gff.resize(n, n);
+  rhs.resize(n);
   for (int r = 0; r < n; ++r) {
     rhs[r] = g[free[r]];
     for (int c = 0; c < static_cast<int>(state.size()); ++c) {
@@ -30,7 +37,8 @@ Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
     }
     for (int c = 0; c < n; ++c) Gff(r, c) = G(free[r], free[c]);
   }
-  const Eigen::VectorXd solution = Gff.completeOrthogonalDecomposition().solve(rhs);
+  decomposition.compute(Gff);
+  const Eigen::VectorXd solution = decomposition.solve(rhs);
   for (int r = 0; r < n; ++r) target[free[r]] = solution[r];
   return target;
 }
