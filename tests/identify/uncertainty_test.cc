@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 
 #include "frictune/friction/synthetic.h"
 #include "frictune/identify/separable_identifier.h"
@@ -204,6 +205,25 @@ TEST(Uncertainty, TheFlagsDoNotDependOnTheTorqueUnit) {
   // Every parameter is identified, the exponents and drag coefficients included.
   for (std::size_t i = 0; i < params.size(); ++i) {
     EXPECT_TRUE(b.parameters[i].well_identified) << names[i] << ": " << b.parameters[i].reason;
+  }
+}
+
+// A parameter vector no fit returns (vs_pos not a number) must not break the estimate:
+// the branch whose derivatives are not finite is flagged in words, and nothing is
+// reported as identified when the residual variance itself is not a number.
+TEST(Uncertainty, FlagsParametersWhoseDerivativesAreNotFinite) {
+  const Measurements data = Sweep("log:0.02:5:50", 5);
+  const ParameterBounds bounds = BoundsOf(data);
+  std::vector<double> params = FitExactly(data, bounds).params;
+  params[StribeckParameters::kVsPos] = std::numeric_limits<double>::quiet_NaN();
+  const FitUncertainty u = Estimate(data, params, bounds);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NE(u.parameters[i].reason.find("not finite"), std::string::npos)
+        << Names()[i] << ": " << u.parameters[i].reason;
+  }
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_FALSE(u.parameters[i].well_identified) << Names()[i];
+    EXPECT_FALSE(u.parameters[i].reason.empty()) << Names()[i];
   }
 }
 

@@ -84,7 +84,8 @@ RankDeficiency RankDeficiencyOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double ratio = sigma[0] > 0.0 ? sigma[sigma.size() - 1] / sigma[0] : 0.0;
   if (sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition) return {};
-  // A unit vector of at most 64 components has one above kNullDirectionShare.
+  // A unit vector of at most 64 components has one above kNullDirectionShare (the
+  // columns are finite, so the vector is).
   const Eigen::VectorXd direction = svd.matrixV().col(sigma.size() - 1);
   RankDeficiency deficiency;
   std::vector<std::string> names;
@@ -178,20 +179,32 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
           " free parameters: they fit those speeds exactly and no sample checks them";
     }
   }
-  free.erase(std::remove_if(free.begin(), free.end(),
-                            [&](int i) { return !result.parameters[i].reason.empty(); }),
-             free.end());
+  // Drops the parameters flagged so far from `free`.
+  auto drop_flagged = [&result](std::vector<int>* indices) {
+    indices->erase(std::remove_if(indices->begin(), indices->end(),
+                                  [&](int i) { return !result.parameters[i].reason.empty(); }),
+                   indices->end());
+  };
+  drop_flagged(&free);
   if (free.empty()) return result;
 
-  // The Jacobian's columns are scaled to unit norm before the decomposition, so that
-  // whether J^T J is rank deficient, and along which direction, does not depend on the
-  // parameters' units (a Coulomb level in N*m beside a drag coefficient in
-  // N*m*s^2/rad^2); a column of zeros keeps its scale of one. The covariance is the same:
-  // (J^T J)^-1 = D^-1 (J_s^T J_s)^-1 D^-1 with J_s = J D^-1.
   const Eigen::MatrixXd jacobian = ModelDerivatives(model, data).ResidualJacobian(params.data());
+  for (int i : free) {
+    if (!jacobian.col(i).allFinite()) {
+      result.parameters[i].reason =
+          "the residuals' derivative by it is not finite at these parameters, so the "
+          "linearised interval does not exist";
+    }
+  }
+  drop_flagged(&free);
   // A rank-deficient J^T J flags the parameters along the direction the data do not see,
   // holds them fixed, and tries the others again.
-  for (;;) {
+  while (!free.empty()) {
+    // The columns are scaled to unit norm before the decomposition, so that whether J^T J
+    // is rank deficient, and along which direction, does not depend on the parameters'
+    // units (a Coulomb level in N*m beside a drag coefficient in N*m*s^2/rad^2); a column
+    // of zeros keeps its scale of one. The covariance is the same:
+    // (J^T J)^-1 = D^-1 (J_s^T J_s)^-1 D^-1 with J_s = J D^-1.
     Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
     Eigen::VectorXd scales(static_cast<Eigen::Index>(free.size()));
     for (std::size_t c = 0; c < free.size(); ++c) {
@@ -203,10 +216,7 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
     const RankDeficiency deficiency = RankDeficiencyOf(svd, layout, free);
     if (!deficiency.parameters.empty()) {
       for (int i : deficiency.parameters) result.parameters[i].reason = deficiency.reason;
-      free.erase(std::remove_if(free.begin(), free.end(),
-                                [&](int i) { return !result.parameters[i].reason.empty(); }),
-                 free.end());
-      if (free.empty()) return result;
+      drop_flagged(&free);
       continue;
     }
     // (J_s^T J_s)^-1 = V S^-2 V^T over the free parameters.

@@ -40,6 +40,7 @@ struct FitUncertainty {
 //     fixed and the others' covariance is conditional on it);
 //   - its branch has no more distinct speeds than free parameters (an exact fit that no
 //     sample checks);
+//   - the residuals' derivative by it is not finite at `params`;
 //   - J^T J, its columns scaled to unit norm so that the judgement does not depend on
 //     the parameters' units, is rank deficient (reciprocal condition number below
 //     1e-14): the parameters along the direction the data do not see are named, held
