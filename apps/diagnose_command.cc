@@ -79,6 +79,7 @@ void PrintDiagnosis(const Diagnosis& d) {
         const ParameterUncertainty& u = c.score.fit.uncertainty->parameters[i];
         std::cout << "  " << spec.name << " = " << Num(c.score.fit.params[i], "%.5g") << " " << spec.unit;
         if (u.well_identified) std::cout << "  95 % [" << Num(u.lower, "%.5g") << ", " << Num(u.upper, "%.5g") << "]";
+        if (!u.note.empty()) std::cout << "  (" << u.note << ")";
         std::cout << '\n';
       }
     }

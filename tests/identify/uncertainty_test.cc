@@ -139,6 +139,37 @@ TEST(Uncertainty, FlagsAParameterOnABoundAndABranchWithoutData) {
   }
 }
 
+// The same fit judged in a box that cuts through two intervals: sigma_pos's upper bound
+// and vs_pos's data-scaled lower bound inside their intervals, neither at the value. Both
+// keep the intervals of the wide box and get a note naming the bound; the others do not.
+TEST(Uncertainty, NotesAnIntervalThatReachesPastABoundOfTheBox) {
+  const Measurements data = Sweep("log:0.02:5:50", 5);
+  const ParameterBounds wide = BoundsOf(data);
+  const Fit fit = FitExactly(data, wide);
+  const FitUncertainty free = Estimate(data, fit.params, wide);
+  for (const ParameterUncertainty& p : free.parameters) {
+    ASSERT_TRUE(p.well_identified) << p.reason;
+    EXPECT_TRUE(p.note.empty()) << p.note;
+  }
+  const int sigma = StribeckParameters::kSigmaPos, vs = StribeckParameters::kVsPos;
+  ParameterBounds cut = wide;
+  cut.upper[sigma] = fit.params[sigma] + 0.5 * (free.parameters[sigma].upper - fit.params[sigma]);
+  cut.lower[vs] = fit.params[vs] - 0.5 * (fit.params[vs] - free.parameters[vs].lower);
+  const FitUncertainty u = Estimate(data, fit.params, cut);
+  for (int i = 0; i < StribeckParameters::kSize; ++i) {
+    const ParameterUncertainty& p = u.parameters[i];
+    ASSERT_TRUE(p.well_identified) << Names()[i] << ": " << p.reason;
+    EXPECT_DOUBLE_EQ(p.lower, free.parameters[i].lower) << Names()[i];
+    EXPECT_DOUBLE_EQ(p.upper, free.parameters[i].upper) << Names()[i];
+    if (i == sigma || i == vs) continue;
+    EXPECT_TRUE(p.note.empty()) << Names()[i] << ": " << p.note;
+  }
+  EXPECT_NE(u.parameters[sigma].note.find("search box's upper bound"), std::string::npos)
+      << u.parameters[sigma].note;
+  EXPECT_NE(u.parameters[vs].note.find("search box's lower bound"), std::string::npos)
+      << u.parameters[vs].note;
+}
+
 TEST(Uncertainty, NamesTheParametersOfARankDeficientBranchAndEstimatesTheOthers) {
   // A Stribeck speed far below its box puts the dip below every measured speed:
   // exp(-(v/vs)^2) vanishes at all rows, so Fs_pos and vs_pos have no effect on the fit.
@@ -269,6 +300,8 @@ TEST(Uncertainty, JudgesADampingThatMayBeZeroByItsIntervalAlone) {
   EXPECT_GT(damping.standard_error, 0.001);  // the interval is wider than the value
   EXPECT_TRUE(damping.well_identified) << damping.reason;
   EXPECT_LE(damping.lower, 0.0);
+  // Below 0, its interval passes the box's lower bound, but that bound is the physics.
+  EXPECT_TRUE(damping.note.empty()) << damping.note;
   EXPECT_TRUE(u.parameters[layout.IndexOf("sigma0")].well_identified);
 }
 

@@ -32,6 +32,7 @@ nlohmann::json ScoreToJson(const ModelScore& score) {
       p["standard_error"] = Number(u.standard_error);
       p["ci95"] = u.well_identified ? nlohmann::json{u.lower, u.upper} : nlohmann::json();
       p["reason"] = u.reason.empty() ? nlohmann::json() : nlohmann::json(u.reason);
+      p["note"] = u.note.empty() ? nlohmann::json() : nlohmann::json(u.note);
     }
     parameters.push_back(p);
   }

@@ -72,6 +72,26 @@ std::string BoundReason(const std::vector<double>& params, const ParameterBounds
          "not apply (it is held fixed for the other parameters' covariance)";
 }
 
+// The note of a well-identified parameter whose interval reaches past a bound of the box
+// that is not its physical minimum; empty otherwise.
+std::string BoxNote(const ParameterUncertainty& u, const ParameterSpec& spec,
+                    const ParameterBounds& bounds, int i) {
+  const char* side = nullptr;
+  double value = 0.0;
+  if (u.upper > bounds.upper[i]) {
+    side = "upper";
+    value = bounds.upper[i];
+  } else if (u.lower < bounds.lower[i] && bounds.lower[i] > spec.minimum) {
+    side = "lower";
+    value = bounds.lower[i];
+  } else {
+    return {};
+  }
+  return std::string("its 95 % interval reaches past the search box's ") + side + " bound " +
+         Format("%.6g", value) + ": the data allow values the box excludes, so widen its "
+         "bounds if such values are physical";
+}
+
 // The parameters along the direction of the free Jacobian columns the data do not see,
 // and the reason in words; no parameters when the columns are independent.
 struct RankDeficiency {
@@ -239,6 +259,7 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
       u.well_identified = true;
       u.lower = params[i] - half_width;
       u.upper = params[i] + half_width;
+      u.note = BoxNote(u, layout[i], bounds, i);
     }
     break;
   }

@@ -37,6 +37,7 @@ nlohmann::json UncertaintyToJson(const FitUncertainty& uncertainty, const Parame
                             {"standard_error", Number(u.standard_error)}};
     if (u.well_identified) {
       entry["ci95"] = {u.lower, u.upper};
+      if (!u.note.empty()) entry["note"] = u.note;
     } else {
       entry["ci95"] = nullptr;
       entry["reason"] = u.reason;

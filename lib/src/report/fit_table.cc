@@ -40,7 +40,7 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
     out << line;
   }
   out << '\n';
-  std::vector<std::string> poorly_identified;
+  std::vector<std::string> poorly_identified, notes;
   for (int i = 0; i < fit.layout.size(); ++i) {
     const char* name = fit.layout[i].name.c_str();
     const char* unit = fit.layout[i].unit.c_str();
@@ -55,8 +55,9 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
     if (uncertain) {
       const ParameterUncertainty& u = fit.uncertainty->parameters[i];
       if (u.well_identified) {
-        std::snprintf(line, sizeof line, " %11.3g  [%.6g, %.6g]", u.standard_error, u.lower,
-                      u.upper);
+        std::snprintf(line, sizeof line, " %11.3g  [%.6g, %.6g]%s", u.standard_error, u.lower,
+                      u.upper, u.note.empty() ? "" : " (note below)");
+        if (!u.note.empty()) notes.push_back(std::string(name) + ": " + u.note);
       } else {
         std::snprintf(line, sizeof line, " %11s  poorly identified (below)", "-");
         poorly_identified.push_back(std::string(name) + ": " + u.reason);
@@ -66,6 +67,7 @@ std::string FormatFitTable(const Fit& fit, double mean_abs_torque) {
     out << '\n';
   }
   for (const auto& reason : poorly_identified) out << "poorly identified: " << reason << '\n';
+  for (const auto& note : notes) out << "note: " << note << '\n';
   out << '\n';
   std::snprintf(line, sizeof line, "%-22s %.6g N^2*m^2\n", "J_e (eq. 29)", fit.cost);
   out << line;

@@ -19,6 +19,10 @@ struct ParameterUncertainty {
   double lower = std::numeric_limits<double>::quiet_NaN();           // 95 % interval
   double upper = std::numeric_limits<double>::quiet_NaN();
   std::string reason;  // why the parameter is poorly identified; empty when well identified
+  // A caveat on a well-identified parameter's interval, empty when there is none: an
+  // interval that reaches past a bound of the search box which is not a physical limit
+  // (the data allow values the box excludes).
+  std::string note;
 };
 
 struct FitUncertainty {
@@ -48,7 +52,9 @@ struct FitUncertainty {
 //   - its 95 % interval is wider than the value itself, for a parameter whose true size
 //     cannot be zero (an effect's coefficient may well be zero: it is judged by its
 //     interval alone).
-// The interval is value +- t * standard error. The linearisation assumes Gaussian noise
+// The interval is value +- t * standard error. A well-identified parameter whose interval
+// reaches past a bound of the box, where that bound is a choice of the search and not the
+// parameter's physical minimum, gets a note saying so. The linearisation assumes Gaussian noise
 // of equal variance on every row and a model that fits.
 FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& data,
                                    const std::vector<double>& params,

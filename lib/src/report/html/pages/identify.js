@@ -58,8 +58,9 @@ const FrictuneFit = {
       const interval = u && u.ci95 ? "[" + FrictuneReport.format(u.ci95[0]) + ", " +
                                      FrictuneReport.format(u.ci95[1]) + "]" : "—";
       const flag = !u ? { text: "no estimate", level: "" }
-                   : u.well_identified ? { text: "well identified", level: "ok" }
-                                       : { text: u.reason, level: "warn" };
+                   : !u.well_identified ? { text: u.reason, level: "warn" }
+                   : u.note ? { text: "well identified; " + u.note, level: "warn" }
+                            : { text: "well identified", level: "ok" };
       return [name, fit.params[name], fit.units[name], fit.bounds[name][0], fit.bounds[name][1],
               u ? u.standard_error : null, interval, flag];
     });
