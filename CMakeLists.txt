@@ -36,6 +36,14 @@ if(FRICTUNE_NATIVE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
+# GCC 12 with AVX-512 builds a 256- or 512-bit constant whose non-zero elements are equal
+# and the others zero as a broadcast from a general register, so {2, 2, 0, 0} is stored as
+# {2, 2, 2, 2} (tests/toolchain/constant_vector_test.cc shows it). Without moves from
+# general to vector registers it loads such constants from memory, as written.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-mtune-ctrl=^inter_unit_moves_to_vec)
+endif()
 if(FRICTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

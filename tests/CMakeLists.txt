@@ -25,6 +25,7 @@ add_subdirectory(sim)
 add_subdirectory(tune)
 add_subdirectory(fleet)
 add_subdirectory(apps)
+add_subdirectory(toolchain)
 
 gtest_discover_tests(frictune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

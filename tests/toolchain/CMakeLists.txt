@@ -1,0 +1,1 @@
+target_sources(frictune_tests PRIVATE constant_vector_test.cc)
