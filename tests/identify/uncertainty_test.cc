@@ -11,6 +11,7 @@
 #include "frictune/identify/separable_identifier.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/model_derivatives.h"
+#include "frictune/identify/objective.h"
 #include "test_problems.h"
 
 namespace frictune {
@@ -179,6 +180,14 @@ TEST(Uncertainty, NamesTheParametersOfARankDeficientBranchAndEstimatesTheOthers)
   params[StribeckParameters::kVsPos] = 0.5 * bounds.lower[StribeckParameters::kVsPos] +
                                        0.5 * 0.003;
   const FitUncertainty u = Estimate(data, params, bounds);
+  // Fs_pos's and vs_pos's columns, both exp(-(v/vs)^2) times factors smooth in v, are
+  // dominated by the slowest row and point the same way once scaled to unit norm: the data
+  // see seven independent directions among the eight parameters, so the residual variance
+  // divides by N - 7, not N - 8.
+  const double cost = ModelObjective(FrictionModel(), PrepareModelData(data, FrictionModel()))
+                          .Cost(params.data());
+  EXPECT_EQ(u.degrees_of_freedom, 100 - 7);
+  EXPECT_NEAR(u.residual_variance, 2.0 * cost / 93, 1e-12 * cost);
   for (int i : {StribeckParameters::kFsPos, StribeckParameters::kVsPos}) {
     const std::string& reason = u.parameters[i].reason;
     EXPECT_FALSE(u.parameters[i].well_identified) << Names()[i];
@@ -236,6 +245,27 @@ TEST(Uncertainty, TheFlagsDoNotDependOnTheTorqueUnit) {
   // Every parameter is identified, the exponents and drag coefficients included.
   for (std::size_t i = 0; i < params.size(); ++i) {
     EXPECT_TRUE(b.parameters[i].well_identified) << names[i] << ": " << b.parameters[i].reason;
+  }
+}
+
+// Ten rows, five speeds a branch, and ten independent parameters (the base eight and two
+// load coefficients shared by the branches, the payload varying): no degrees of freedom
+// remain to estimate the noise, so nothing is reported as identified.
+TEST(Uncertainty, FlagsEveryParameterWhenNoDegreesOfFreedomRemain) {
+  Measurements data = Sweep("-4,-2,-1,-0.3,-0.05,0.05,0.3,1,2,4", 7);
+  data.signals["load"] = {0.0, 1.0, 0.5, 1.5, 2.0, 0.0, 1.0, 0.5, 1.5, 2.0};
+  const FrictionModel model(ParseEffectList("load-dependent"));
+  const ModelData prepared = PrepareModelData(data, model);
+  const StribeckParameters base = StribeckParameters::PaperTable2();
+  std::vector<double> params(base.values.begin(), base.values.end());
+  params.insert(params.end(), {0.2, 0.1});
+  const FitUncertainty u =
+      EstimateUncertainty(model, prepared, params, DefaultBounds(model, ScaleOf(data)));
+  EXPECT_EQ(u.degrees_of_freedom, 0);
+  ASSERT_EQ(u.parameters.size(), 10u);
+  for (const ParameterUncertainty& p : u.parameters) {
+    EXPECT_FALSE(p.well_identified);
+    EXPECT_NE(p.reason.find("no degrees of freedom"), std::string::npos) << p.reason;
   }
 }
 

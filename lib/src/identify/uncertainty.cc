@@ -72,6 +72,43 @@ std::string BoundReason(const std::vector<double>& params, const ParameterBounds
          "not apply (it is held fixed for the other parameters' covariance)";
 }
 
+// `free`'s Jacobian columns scaled to unit norm, and the scales (1 for a column of
+// zeros): whether J^T J is rank deficient, and along which direction, then does not depend
+// on the parameters' units (a Coulomb level in N*m beside a drag coefficient in
+// N*m*s^2/rad^2), and the covariance is the same: (J^T J)^-1 = D^-1 (J_s^T J_s)^-1 D^-1
+// with J_s = J D^-1.
+Eigen::MatrixXd ScaledColumns(const Eigen::MatrixXd& jacobian, const std::vector<int>& free,
+                              Eigen::VectorXd* scales) {
+  Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
+  scales->resize(static_cast<Eigen::Index>(free.size()));
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    const double norm = jacobian.col(free[c]).norm();
+    (*scales)[c] = norm > 0.0 ? 1.0 / norm : 1.0;
+    columns.col(c) = jacobian.col(free[c]) * (*scales)[c];
+  }
+  return columns;
+}
+
+// The numerical rank of `free`'s scaled columns: the singular values whose squared ratio
+// to the largest reaches the reciprocal condition number of the rank test. A column that
+// is not finite counts as one.
+int FreeRank(const Eigen::MatrixXd& jacobian, const std::vector<int>& free) {
+  std::vector<int> finite;
+  for (int i : free) {
+    if (jacobian.col(i).allFinite()) finite.push_back(i);
+  }
+  int rank = static_cast<int>(free.size() - finite.size());
+  if (finite.empty()) return rank;
+  Eigen::VectorXd scales;
+  const Eigen::VectorXd sigma =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(ScaledColumns(jacobian, finite, &scales)).singularValues();
+  for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+    const double ratio = sigma[k] / sigma[0];
+    rank += sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition;
+  }
+  return rank;
+}
+
 // The note of a well-identified parameter whose interval reaches past a bound of the box
 // that is not its physical minimum; empty otherwise.
 std::string BoxNote(const ParameterUncertainty& u, const ParameterSpec& spec,
@@ -166,23 +203,9 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
   for (int i = 0; i < p; ++i) {
     if (result.parameters[i].reason.empty()) free.push_back(i);
   }
-  const int free_total = static_cast<int>(free.size());
-  result.degrees_of_freedom = static_cast<int>(data.size()) - free_total;
   const ModelObjective objective(model, data);
   const double cost = objective.Cost(params.data());
-  if (result.degrees_of_freedom <= 0) {
-    for (auto& u : result.parameters) {
-      if (u.reason.empty()) {
-        u.reason = "no degrees of freedom left to estimate the noise (N = " +
-                   std::to_string(data.size()) + " rows for " + std::to_string(free_total) +
-                   " free parameters)";
-      }
-    }
-    return result;
-  }
-  result.residual_variance = 2.0 * cost / result.degrees_of_freedom;
-  const boost::math::students_t student(result.degrees_of_freedom);
-  result.t_quantile = boost::math::quantile(boost::math::complement(student, 0.025));
+  const Eigen::MatrixXd jacobian = ModelDerivatives(model, data).ResidualJacobian(params.data());
 
   // A branch with no more distinct speeds than free parameters fits them exactly.
   for (int branch = 0; branch < 2; ++branch) {
@@ -199,16 +222,6 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
           " free parameters: they fit those speeds exactly and no sample checks them";
     }
   }
-  // Drops the parameters flagged so far from `free`.
-  auto drop_flagged = [&result](std::vector<int>* indices) {
-    indices->erase(std::remove_if(indices->begin(), indices->end(),
-                                  [&](int i) { return !result.parameters[i].reason.empty(); }),
-                   indices->end());
-  };
-  drop_flagged(&free);
-  if (free.empty()) return result;
-
-  const Eigen::MatrixXd jacobian = ModelDerivatives(model, data).ResidualJacobian(params.data());
   for (int i : free) {
     if (!jacobian.col(i).allFinite()) {
       result.parameters[i].reason =
@@ -216,23 +229,39 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
           "linearised interval does not exist";
     }
   }
+
+  // The free parameters use up as many degrees of freedom as the data see independent
+  // directions among them: N - rank(J), a parameter whose derivative is not finite
+  // counted as one.
+  const int rank = FreeRank(jacobian, free);
+  result.degrees_of_freedom = static_cast<int>(data.size()) - rank;
+  // Drops the parameters flagged so far from `free`.
+  auto drop_flagged = [&result](std::vector<int>* indices) {
+    indices->erase(std::remove_if(indices->begin(), indices->end(),
+                                  [&](int i) { return !result.parameters[i].reason.empty(); }),
+                   indices->end());
+  };
+  if (result.degrees_of_freedom <= 0) {
+    for (int i : free) {
+      if (result.parameters[i].reason.empty()) {
+        result.parameters[i].reason =
+            "no degrees of freedom left to estimate the noise (N = " +
+            std::to_string(data.size()) + " rows for " + std::to_string(rank) +
+            " independent free parameters)";
+      }
+    }
+    return result;
+  }
+  result.residual_variance = 2.0 * cost / result.degrees_of_freedom;
+  const boost::math::students_t student(result.degrees_of_freedom);
+  result.t_quantile = boost::math::quantile(boost::math::complement(student, 0.025));
   drop_flagged(&free);
   // A rank-deficient J^T J flags the parameters along the direction the data do not see,
   // holds them fixed, and tries the others again.
   while (!free.empty()) {
-    // The columns are scaled to unit norm before the decomposition, so that whether J^T J
-    // is rank deficient, and along which direction, does not depend on the parameters'
-    // units (a Coulomb level in N*m beside a drag coefficient in N*m*s^2/rad^2); a column
-    // of zeros keeps its scale of one. The covariance is the same:
-    // (J^T J)^-1 = D^-1 (J_s^T J_s)^-1 D^-1 with J_s = J D^-1.
-    Eigen::MatrixXd columns(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
-    Eigen::VectorXd scales(static_cast<Eigen::Index>(free.size()));
-    for (std::size_t c = 0; c < free.size(); ++c) {
-      const double norm = jacobian.col(free[c]).norm();
-      scales[c] = norm > 0.0 ? 1.0 / norm : 1.0;
-      columns.col(c) = jacobian.col(free[c]) * scales[c];
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(columns, Eigen::ComputeThinV);
+    Eigen::VectorXd scales;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ScaledColumns(jacobian, free, &scales),
+                                                Eigen::ComputeThinV);
     const RankDeficiency deficiency = RankDeficiencyOf(svd, layout, free);
     if (!deficiency.parameters.empty()) {
       for (int i : deficiency.parameters) result.parameters[i].reason = deficiency.reason;

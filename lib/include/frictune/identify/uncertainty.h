@@ -26,10 +26,11 @@ struct ParameterUncertainty {
 };
 
 struct FitUncertainty {
-  // s^2 = 2 J_e / (N - p), p the free parameters: the noise variance of e_I [N^2*m^2].
+  // s^2 = 2 J_e / (N - r), r the rank of the free parameters' Jacobian (the directions
+  // among them that the data see): the noise variance of e_I [N^2*m^2].
   double residual_variance = 0.0;
-  int degrees_of_freedom = 0;  // N - p
-  double t_quantile = 0.0;     // Student t, 97.5 % quantile at N - p degrees of freedom
+  int degrees_of_freedom = 0;  // N - r
+  double t_quantile = 0.0;     // Student t, 97.5 % quantile at N - r degrees of freedom
   std::vector<ParameterUncertainty> parameters;  // in the model's layout order
 };
 
