@@ -297,6 +297,28 @@ TEST_F(Cli, IdentifyWithEachMethodPrintsUncertaintyAndTheSolverSummary) {
   EXPECT_NE(nlopt.output.find("0.0181876"), std::string::npos) << nlopt.output;
 }
 
+// sigma_pos fits 0.9523 with the 95 % interval [0.9452, 0.9594] on this sweep: a box whose
+// upper bound 0.955 lies inside that interval, but not at the value, keeps the interval
+// and says in the table and the JSON that it reaches past the box.
+TEST_F(Cli, AnIntervalReachingPastTheBoxIsNotedInTheTableAndTheJson) {
+  const CommandResult run = Frictune("identify " + testing::Table2SweepPath() +
+                                     " --method separable --quiet --bound sigma_pos=0:0.955"
+                                     " --json " + Path("s.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("(note below)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("note: sigma_pos: its 95 % interval reaches past the search box's "
+                            "upper bound 0.955"),
+            std::string::npos)
+      << run.output;
+  std::ifstream file(Path("s.json"));
+  const nlohmann::json parameters = nlohmann::json::parse(file).at("uncertainty").at("parameters");
+  EXPECT_TRUE(parameters.at("sigma_pos").at("well_identified").get<bool>());
+  EXPECT_GT(parameters.at("sigma_pos").at("ci95").at(1).get<double>(), 0.955);
+  EXPECT_NE(parameters.at("sigma_pos").at("note").get<std::string>().find("upper bound 0.955"),
+            std::string::npos);
+  EXPECT_FALSE(parameters.at("sigma_neg").contains("note"));
+}
+
 TEST_F(Cli, BadMethodsAreUsageErrorsNamingTheProblem) {
   const CommandResult unknown = Frictune("identify " + testing::Table2SweepPath() + " --method simplex");
   EXPECT_EQ(unknown.exit_code, 2);

@@ -56,6 +56,8 @@ TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
   uncertainty.parameters[0].lower = 6.9;
   uncertainty.parameters[0].upper = 7.3;
   uncertainty.parameters[1].reason = "on its lower bound 0";
+  uncertainty.parameters[2].well_identified = true;
+  uncertainty.parameters[2].note = "its 95 % interval reaches past the search box's upper bound";
   fit.uncertainty = uncertainty;
   const nlohmann::json json = FitToJson(fit);
   EXPECT_EQ(json.at("stages").at(0).at("termination"), "CONVERGENCE");
@@ -65,6 +67,8 @@ TEST(FitJson, CarriesTheStagesAndTheUncertaintyWithReasons) {
   EXPECT_TRUE(parameters.at("Fs_pos").at("ci95").is_null());
   EXPECT_TRUE(parameters.at("Fs_pos").at("standard_error").is_null());
   EXPECT_EQ(parameters.at("Fs_pos").at("reason"), "on its lower bound 0");
+  EXPECT_EQ(parameters.at("vs_pos").at("note"), uncertainty.parameters[2].note);
+  EXPECT_FALSE(parameters.at("Fc_pos").contains("note"));  // only where there is one
   EXPECT_FALSE(FitToJson(Table2Fit()).contains("uncertainty"));
 }
 
