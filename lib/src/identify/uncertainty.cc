@@ -89,23 +89,20 @@ Eigen::MatrixXd ScaledColumns(const Eigen::MatrixXd& jacobian, const std::vector
   return columns;
 }
 
-// The numerical rank of `free`'s scaled columns: the singular values whose squared ratio
-// to the largest reaches the reciprocal condition number of the rank test. A column that
-// is not finite counts as one.
-int FreeRank(const Eigen::MatrixXd& jacobian, const std::vector<int>& free) {
-  std::vector<int> finite;
-  for (int i : free) {
-    if (jacobian.col(i).allFinite()) finite.push_back(i);
-  }
-  int rank = static_cast<int>(free.size() - finite.size());
-  if (finite.empty()) return rank;
-  Eigen::VectorXd scales;
-  const Eigen::VectorXd sigma =
-      Eigen::JacobiSVD<Eigen::MatrixXd>(ScaledColumns(jacobian, finite, &scales)).singularValues();
-  for (Eigen::Index k = 0; k < sigma.size(); ++k) {
-    const double ratio = sigma[k] / sigma[0];
-    rank += sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition;
-  }
+// Whether the data see the direction of singular value `sigma` of the scaled columns whose
+// largest is `largest`: its squared ratio to the largest, the reciprocal condition number
+// of J_s^T J_s along it, reaches kMinReciprocalCondition.
+bool IsSeen(double sigma, double largest) {
+  if (!(largest > 0.0)) return false;
+  const double ratio = sigma / largest;
+  return ratio * ratio >= kMinReciprocalCondition;
+}
+
+// The numerical rank of scaled columns of singular values `sigma`: the directions the
+// data see.
+int SeenDirections(const Eigen::VectorXd& sigma) {
+  int rank = 0;
+  for (Eigen::Index k = 0; k < sigma.size(); ++k) rank += IsSeen(sigma[k], sigma[0]);
   return rank;
 }
 
@@ -139,8 +136,8 @@ struct RankDeficiency {
 RankDeficiency RankDeficiencyOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
                                 const ParameterLayout& layout, const std::vector<int>& free) {
   const Eigen::VectorXd& sigma = svd.singularValues();
+  if (IsSeen(sigma[sigma.size() - 1], sigma[0])) return {};
   const double ratio = sigma[0] > 0.0 ? sigma[sigma.size() - 1] / sigma[0] : 0.0;
-  if (sigma[0] > 0.0 && ratio * ratio >= kMinReciprocalCondition) return {};
   // A unit vector of at most 64 components has one above kNullDirectionShare (the
   // columns are finite, so the vector is).
   const Eigen::VectorXd direction = svd.matrixV().col(sigma.size() - 1);
@@ -232,8 +229,17 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
 
   // The free parameters use up as many degrees of freedom as the data see independent
   // directions among them: N - rank(J), a parameter whose derivative is not finite
-  // counted as one.
-  const int rank = FreeRank(jacobian, free);
+  // counted as one. The decomposition of the finite columns serves the rank test below
+  // too when nothing else is flagged.
+  std::vector<int> finite;
+  for (int i : free) {
+    if (jacobian.col(i).allFinite()) finite.push_back(i);
+  }
+  Eigen::VectorXd scales;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  if (!finite.empty()) svd.compute(ScaledColumns(jacobian, finite, &scales), Eigen::ComputeThinV);
+  const int rank = static_cast<int>(free.size() - finite.size()) +
+                   (finite.empty() ? 0 : SeenDirections(svd.singularValues()));
   result.degrees_of_freedom = static_cast<int>(data.size()) - rank;
   // Drops the parameters flagged so far from `free`.
   auto drop_flagged = [&result](std::vector<int>* indices) {
@@ -258,10 +264,8 @@ FitUncertainty EstimateUncertainty(const FrictionModel& model, const ModelData& 
   drop_flagged(&free);
   // A rank-deficient J^T J flags the parameters along the direction the data do not see,
   // holds them fixed, and tries the others again.
-  while (!free.empty()) {
-    Eigen::VectorXd scales;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ScaledColumns(jacobian, free, &scales),
-                                                Eigen::ComputeThinV);
+  for (bool decomposed = free == finite; !free.empty(); decomposed = false) {
+    if (!decomposed) svd.compute(ScaledColumns(jacobian, free, &scales), Eigen::ComputeThinV);
     const RankDeficiency deficiency = RankDeficiencyOf(svd, layout, free);
     if (!deficiency.parameters.empty()) {
       for (int i : deficiency.parameters) result.parameters[i].reason = deficiency.reason;
