@@ -68,7 +68,8 @@ void ParseTemperature(const std::string& text, SyntheticMotion* motion) {
   for (const double temperature : {motion->temperature_start, motion->temperature_end}) {
     if (temperature <= effects::Temperature::kAbsoluteZero) {
       throw std::invalid_argument("'" + text +
-                                  "': temperatures are in degC, above absolute zero (-273.15)");
+                                  "': temperatures are in degC, above absolute zero (" +
+                                  effects::Temperature::AbsoluteZeroText() + ")");
     }
   }
 }

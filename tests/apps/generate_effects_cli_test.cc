@@ -126,7 +126,7 @@ TEST(GenerateEffectsCli, BadValuesExitTwoNamingTheOptionAndValue) {
            {"--effect quadratic-viscous:cq_pos=abc", "cq_pos=abc"},
            {"--motion spiral", "spiral"},
            {"--temperature 20:hot", "hot"},
-           {"--temperature -300:20", "absolute zero"},
+           {"--temperature -300:20", "above absolute zero (-273.15)"},
            {"--effect temperature:reference=-274", "absolute zero"},
            {"--loads 1,-2", "-2"},
            {"--loads 1,,2", "1,,2"},

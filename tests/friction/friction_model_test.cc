@@ -297,6 +297,14 @@ TEST(FrictionModelTest, AReferenceAtOrBelowAbsoluteZeroIsRefused) {
   EXPECT_THROW(ParseEffect("temperature:reference=-300"), std::invalid_argument);
   EXPECT_THROW(ParseEffect("temperature:reference=-273.15"), std::invalid_argument);
   EXPECT_NO_THROW(ParseEffect("temperature:reference=-40"));
+  // The message states the limit in degC.
+  try {
+    ParseEffect("temperature:reference=-300");
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("above absolute zero (-273.15), while -300"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

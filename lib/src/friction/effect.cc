@@ -44,7 +44,8 @@ void ApplyOption(const std::string& specification, const std::string& option, Ef
     if (value <= effects::Temperature::kAbsoluteZero) {
       throw std::invalid_argument("effect '" + specification +
                                   "': reference is a temperature in degC, above absolute zero "
-                                  "(-273.15), while " + option.substr(equals + 1) +
+                                  "(" + effects::Temperature::AbsoluteZeroText() + "), while " +
+                                  option.substr(equals + 1) +
                                   " was given");
     }
     effect->reference_temperature = value;

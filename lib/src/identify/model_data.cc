@@ -83,9 +83,10 @@ void CheckTemperatures(const Measurements& data) {
       std::snprintf(value, sizeof value, "%g", temperature[i]);
       ThrowDataError(data.source, LineOf(data, i), 0,
                      std::string("temperature ") + value +
-                         " degC is at or below absolute zero (-273.15 degC): the column is "
-                         "read in degC, and a logger's code for a missing value must be "
-                         "removed");
+                         " degC is at or below absolute zero (" +
+                         effects::Temperature::AbsoluteZeroText() +
+                         " degC): the column is read in degC, and a logger's code for a "
+                         "missing value must be removed");
     }
   }
 }

@@ -1,8 +1,15 @@
 #include "frictune/friction/effects/temperature.h"
 
 #include <algorithm>
+#include <charconv>
 
 namespace frictune::effects {
+
+std::string Temperature::AbsoluteZeroText() {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, kAbsoluteZero).ptr;
+  return std::string(text, end);
+}
 
 EffectInfo Temperature::Info() {
   return {EffectKind::kTemperature, "temperature",

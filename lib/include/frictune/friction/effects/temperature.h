@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "frictune/friction/data_scale.h"
@@ -18,6 +19,8 @@ namespace frictune::effects {
 struct Temperature {
   // No temperature, the reference's or a sample's, lies at or below it.
   static constexpr double kAbsoluteZero = -273.15;  // [degC]
+  // kAbsoluteZero as messages write it, "-273.15".
+  static std::string AbsoluteZeroText();
 
   static EffectInfo Info();
   static std::vector<ParameterSpec> Parameters(const Effect& effect, const DataScale& scale);
