@@ -300,6 +300,7 @@ TEST(FrictionModelTest, AReferenceAtOrBelowAbsoluteZeroIsRefused) {
   // The message states the limit in degC.
   try {
     ParseEffect("temperature:reference=-300");
+    FAIL() << "no exception";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("above absolute zero (-273.15), while -300"),
               std::string::npos)

@@ -114,8 +114,9 @@ TEST_F(Table2Pipeline, ATemperatureAtOrBelowAbsoluteZeroIsADataErrorNamingItsLin
     CheckModelInputs(data, temperature);
     FAIL() << "no exception";
   } catch (const DataError& error) {
-    const std::string expected = ":" + std::to_string(data.line[7]) +
-                                 ": temperature -999 degC is at or below absolute zero (-273.15 degC)";
+    const std::string expected =
+        ":" + std::to_string(data.line[7]) +
+        ": temperature -999 degC is at or below absolute zero (-273.15 degC)";
     EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
   }
   column[7] = -273.15;
