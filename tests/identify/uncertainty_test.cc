@@ -193,6 +193,7 @@ TEST(Uncertainty, NamesTheParametersOfARankDeficientBranchAndEstimatesTheOthers)
     EXPECT_FALSE(u.parameters[i].well_identified) << Names()[i];
     EXPECT_NE(reason.find("rank deficient"), std::string::npos) << Names()[i] << ": " << reason;
     EXPECT_NE(reason.find(Names()[i]), std::string::npos) << reason;
+    EXPECT_NE(reason.find(", below 1e-14;"), std::string::npos) << reason;
   }
   // The branch's Coulomb level and viscous slope are still seen by the data: their
   // standard errors are those of the two columns alone, s^2 (J_f^T J_f)^-1, with Fs_pos

@@ -159,7 +159,8 @@ RankDeficiency RankDeficiencyOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
   }
   deficiency.reason = "rank deficient: " + what + " (reciprocal condition number of J^T J, " +
                       "columns scaled to unit norm, " + Format("%.2g", ratio * ratio) +
-                      ", below 1e-14; held fixed for the other parameters' covariance)";
+                      ", below " + Format("%g", kMinReciprocalCondition) +
+                      "; held fixed for the other parameters' covariance)";
   return deficiency;
 }
 
