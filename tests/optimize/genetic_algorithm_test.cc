@@ -226,6 +226,33 @@ TEST(GeneticAlgorithm, SameSeedSameResultWhateverTheThreadCount) {
   EXPECT_NE(GeneticAlgorithm(options).Minimize(ShiftedSphere()).x, one.x);
 }
 
+TEST(GeneticAlgorithm, AnEarlyStopGivesTheSameResultWhateverTheThreadCount) {
+  // Threads run islands into later epochs before the stall is seen; what they did there
+  // must not reach the result, nor the evaluation count.
+  // A migration every generation makes 400 epochs, more than the ring of records the
+  // islands keep (one more than the islands).
+  GeneticAlgorithm::Options options = SmallRun();
+  options.islands = 6;
+  options.stall_generations = 30;
+  options.stall_tolerance = 1e-3;
+  for (int interval : {20, 1}) {
+    options.migration_interval = interval;
+    std::vector<MinimizeResult> results;
+    for (int threads : {1, 2, 3, 6}) {
+      options.threads = threads;
+      results.push_back(GeneticAlgorithm(options).Minimize(ShiftedSphere()));
+    }
+    ASSERT_LT(results[0].iterations, options.generations - 20) << interval;
+    for (const MinimizeResult& result : results) {
+      EXPECT_EQ(result.x, results[0].x) << interval;
+      EXPECT_EQ(result.iterations, results[0].iterations) << interval;
+      EXPECT_EQ(result.best_cost_history, results[0].best_cost_history) << interval;
+      EXPECT_EQ(result.evaluations, results[0].evaluations) << interval;
+      EXPECT_EQ(result.termination, results[0].termination) << interval;
+    }
+  }
+}
+
 TEST(GeneticAlgorithm, IslandsRunApartBetweenMigrations) {
   // Each island searches on its own stream until the first migration, so two runs that
   // differ only in when the islands meet agree until then, and not after.

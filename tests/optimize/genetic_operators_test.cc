@@ -336,7 +336,9 @@ TEST(GeneticOperators, MigrationMovesEachIslandsBestOverTheNextOnesWorst) {
     }
     islands.push_back(island);
   }
-  Migrate({&islands[0], &islands[1], &islands[2]});
+  std::vector<Population> emigrants;
+  for (const Population& island : islands) emigrants.push_back(Emigrant(island));
+  for (int k = 0; k < 3; ++k) Immigrate(emigrants[k], &islands[(k + 1) % 3]);
   // Island 0's best (1: cost 1) replaces island 1's worst (1: cost 9); island 1's own
   // best (0: cost 2), chosen before that, replaces island 2's worst (3: cost 10); island
   // 2's best (1: cost 0.5) replaces island 0's worst (2: cost 7).

@@ -1,2 +1,2 @@
 target_sources(frictune PRIVATE box_problem.cc genetic_algorithm.cc genetic_operators.cc
-                                worker_team.cc nlopt_minimizer.cc)
+                                island_epochs.cc worker_team.cc nlopt_minimizer.cc)

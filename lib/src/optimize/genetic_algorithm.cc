@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "genetic_operators.h"
+#include "island_epochs.h"
 #include "worker_team.h"
 
 namespace frictune {
@@ -33,8 +34,8 @@ void RequireAtLeast(const char* name, int value, int minimum) {
   }
 }
 
-// One island: its individuals, its own random stream, and what it found since the
-// last migration.
+// One island: its individuals, its own random stream, and what its latest epochs (the
+// generations between two migrations) left for the merge, in a ring of records.
 struct Island {
   internal::Rng rng;
   internal::Population population, offspring;
@@ -45,14 +46,18 @@ struct Island {
     double cost;
     std::vector<double> x;
   };
-  std::vector<Improvement> improvements;
-  std::int64_t term_evaluations = 0;
+  struct Epoch {
+    std::vector<Improvement> improvements;
+    std::int64_t term_evaluations = 0;
+    std::exception_ptr failure;  // the cost function's exception, which stopped the island
+    internal::Population migrant;  // the island's best at the epoch's end, for the next
+  };
+  std::vector<Epoch> epochs;
   // Scratch: the terms to evaluate this generation, each an individual, its term and its
   // genes, and the values they get.
   std::vector<int> owners, blocks;
   std::vector<const double*> points;
   std::vector<double> values;
-  std::exception_ptr failure;  // the cost function's exception, which stopped the island
 };
 
 }  // namespace
@@ -130,9 +135,9 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     }
   }
 
-  // Evaluates what the island's population does not know yet; false if the cost
-  // function threw.
-  auto evaluate = [&](Island& island) {
+  // Evaluates what the island's population does not know yet, counting into `epoch`;
+  // false if the cost function threw.
+  auto evaluate = [&](Island& island, Island::Epoch& epoch) {
     internal::Population& population = island.population;
     // First the list of unknown terms, gathered without a branch per term: which ones
     // they are is as random as the crossovers and mutations that made them.
@@ -149,7 +154,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     try {
       term_costs(count, island.blocks.data(), island.points.data(), island.values.data());
     } catch (...) {
-      island.failure = std::current_exception();
+      epoch.failure = std::current_exception();
       return false;
     }
     for (int n = 0; n < count; ++n) {
@@ -157,7 +162,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
       population.Terms(island.owners[n])[island.blocks[n]] =
           std::isfinite(value) ? value : std::numeric_limits<double>::infinity();
     }
-    island.term_evaluations += count;
+    epoch.term_evaluations += count;
     for (int i = 0; i < population.size; ++i) {
       const double* terms = population.Terms(i);
       double sum = 0.0;
@@ -166,23 +171,51 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     }
     return true;
   };
-  // Generations [begin, end) of one island, on its own.
-  auto run_island = [&](Island& island, int begin, int end) {
-    island.improvements.clear();
-    for (int t = begin; t < end; ++t) {
+  const int interval = options_.migration_interval;
+  const int epochs = (generations + interval - 1) / interval;
+  const bool migrate = island_count > 1;
+  internal::IslandEpochs schedule(island_count, epochs, migrate);
+  const int window = schedule.Window();
+  for (Island& island : islands) island.epochs.resize(window);
+  // Epoch e of island k: generations [e I, min((e + 1) I, T)), after taking in the best
+  // of island k - 1 at the end of epoch e - 1 (it replaces the worst individual), and
+  // ending with its own best set aside for island k + 1. Every island picks its migrant
+  // before it takes one in, as when all migrants are chosen before any is placed.
+  auto run_epoch = [&](int k, int e) {
+    Island& island = islands[k];
+    Island::Epoch& epoch = island.epochs[e % window];
+    epoch = Island::Epoch{};
+    if (e > 0) {
+      const Island::Epoch& before = island.epochs[(e - 1) % window];
+      const Island::Epoch& sender =
+          islands[(k + island_count - 1) % island_count].epochs[(e - 1) % window];
+      // A failure stops the island and those after it; the merge of its epoch reports it.
+      for (const Island::Epoch* input : {&before, &sender}) {
+        if (input->failure) {
+          epoch.failure = input->failure;
+          return;
+        }
+      }
+      if (migrate) internal::Immigrate(sender.migrant, &island.population);
+    }
+    const int end = std::min((e + 1) * interval, generations);
+    for (int t = e * interval; t < end; ++t) {
       if (t > 0) {
         internal::Breed(options_, internal::MutationProbability(options_, t - 1),
                         problem.lower.data(), problem.upper.data(), block_of.data(),
                         island.rng, island.population, &island.offspring);
         std::swap(island.population, island.offspring);
       }
-      if (!evaluate(island)) return;
+      if (!evaluate(island, epoch)) return;
       const int best = island.population.Best();
       if (island.population.costs[best] < island.best) {
         island.best = island.population.costs[best];
         const double* x = island.population.Genes(best);
-        island.improvements.push_back({t, island.best, std::vector<double>(x, x + d)});
+        epoch.improvements.push_back({t, island.best, std::vector<double>(x, x + d)});
       }
+    }
+    if (migrate && end < generations) {
+      epoch.migrant = internal::Emigrant(island.population);
     }
   };
 
@@ -191,29 +224,21 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   result.x.assign(islands[0].population.Genes(0), islands[0].population.Genes(0) + d);
   result.termination = "generation limit reached";
   result.best_cost_history.reserve(generations);
-  const int threads =
-      std::min(options_.threads > 0 ? options_.threads : internal::AvailableCores(),
-               island_count);
-  internal::WorkerTeam team(threads);
-  const int interval = options_.migration_interval;
-  std::vector<std::size_t> next(island_count);
-
-  for (int begin = 0; begin < generations;) {
-    const int end = std::min((begin / interval + 1) * interval, generations);
-    team.Run(island_count, [&](int k) { run_island(islands[k], begin, end); });
-    std::int64_t term_evaluations = 0;
+  std::int64_t term_evaluations = 0;
+  // The run's best after each generation of epoch e, island by island, and the stop
+  // rules; false once the run stops.
+  auto merge = [&](int e) {
     for (const Island& island : islands) {
-      if (island.failure) std::rethrow_exception(island.failure);
-      term_evaluations += island.term_evaluations;
+      const Island::Epoch& epoch = island.epochs[e % window];
+      if (epoch.failure) std::rethrow_exception(epoch.failure);
+      term_evaluations += epoch.term_evaluations;
     }
     result.evaluations = (term_evaluations + blocks / 2) / blocks;
-
-    // The run's best after each generation of the epoch, island by island.
-    std::fill(next.begin(), next.end(), 0);
-    bool stopped = false;
-    for (int t = begin; t < end && !stopped; ++t) {
+    std::vector<std::size_t> next(island_count, 0);
+    const int end = std::min((e + 1) * interval, generations);
+    for (int t = e * interval; t < end; ++t) {
       for (int k = 0; k < island_count; ++k) {
-        const auto& improvements = islands[k].improvements;
+        const auto& improvements = islands[k].epochs[e % window].improvements;
         if (next[k] < improvements.size() && improvements[next[k]].generation == t) {
           if (improvements[next[k]].cost < result.cost) {
             result.cost = improvements[next[k]].cost;
@@ -228,13 +253,13 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
       if (options_.progress && (last || (t + 1) % options_.progress_interval == 0)) {
         options_.progress(t + 1, result.cost);
       }
-      if (last) break;
+      if (last) return false;
       if (result.cost == 0.0) {
         result.termination = "zero cost reached";
-        stopped = true;
+        return false;
       }
       const int stall = options_.stall_generations;
-      if (!stopped && stall > 0 && t >= stall) {
+      if (stall > 0 && t >= stall) {
         const double before = result.best_cost_history[t - stall];
         if (before - result.cost <= options_.stall_tolerance * std::abs(before)) {
           std::ostringstream reason;
@@ -242,18 +267,18 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
                  << " (relative) in " << stall << " generations";
           result.termination = reason.str();
           if (options_.progress) options_.progress(t + 1, result.cost);
-          stopped = true;
+          return false;
         }
       }
     }
-    if (stopped) break;
-    if (island_count > 1 && end < generations) {
-      std::vector<internal::Population*> populations;
-      for (Island& island : islands) populations.push_back(&island.population);
-      internal::Migrate(populations);
-    }
-    begin = end;
-  }
+    return true;
+  };
+
+  const int threads =
+      std::min(options_.threads > 0 ? options_.threads : internal::AvailableCores(),
+               island_count);
+  internal::WorkerTeam team(threads);
+  schedule.Run(team, run_epoch, merge);  // the progress calls come from this thread
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -225,19 +225,14 @@ void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* l
   Mutate(p_m, options.mutation_step, lower, upper, block_of, rng, children);
 }
 
-void Migrate(const std::vector<Population*>& islands) {
-  const int count = static_cast<int>(islands.size());
-  std::vector<Population> migrants;
-  migrants.reserve(count);
-  for (const Population* island : islands) {
-    Population migrant(1, island->dimension, island->blocks);
-    migrant.CopyFrom(*island, island->Best(), 0);
-    migrants.push_back(std::move(migrant));
-  }
-  for (int k = 0; k < count; ++k) {
-    Population& next = *islands[(k + 1) % count];
-    next.CopyFrom(migrants[k], 0, next.Worst());
-  }
+Population Emigrant(const Population& island) {
+  Population migrant(1, island.dimension, island.blocks);
+  migrant.CopyFrom(island, island.Best(), 0);
+  return migrant;
+}
+
+void Immigrate(const Population& migrant, Population* island) {
+  island->CopyFrom(migrant, 0, island->Worst());
 }
 
 }  // namespace frictune::internal

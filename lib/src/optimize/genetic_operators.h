@@ -107,9 +107,11 @@ void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* l
            const double* upper, const int* block_of, Rng& rng, const Population& parents,
            Population* children);
 
-// Migration around a ring: the best individual of each island replaces the worst of the
-// next one (island k to k + 1, the last to the first). The migrants are all chosen before
-// any is placed.
-void Migrate(const std::vector<Population*>& islands);
+// Migration around a ring, in two steps so that each island can take part as soon as
+// it and its neighbour are ready: every island sends a copy of its best individual (a
+// population of one) to the next island (k to k + 1, the last to the first), which puts
+// it in place of its own worst. An island picks its emigrant before it takes one in.
+Population Emigrant(const Population& island);
+void Immigrate(const Population& migrant, Population* island);
 
 }  // namespace frictune::internal

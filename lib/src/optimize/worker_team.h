@@ -20,6 +20,8 @@ class WorkerTeam {
   WorkerTeam(const WorkerTeam&) = delete;
   WorkerTeam& operator=(const WorkerTeam&) = delete;
 
+  int Size() const { return static_cast<int>(workers_.size()) + 1; }  // with the caller
+
   // Calls task(i) once for each i in [0, count), spread over the team in no fixed order
   // (a thread takes the next task when it finishes one), and returns when all are done.
   // The task must not throw.

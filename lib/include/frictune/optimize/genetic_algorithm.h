@@ -28,10 +28,12 @@ namespace frictune {
 // measurements). islands = 1 is the single-population GA; Paper() gives the paper's GA
 // exactly.
 //
-// Parallelism is by island: between migrations each island runs on its own on one of
-// the threads, so threads meet once per migration, and idle ones sleep. More threads
-// than islands are not used. The result depends on the seed only, bit for bit, never on
-// the thread count or the scheduling.
+// Parallelism is by island and epoch (the generations between two migrations): a
+// thread takes the next epoch of an island as soon as that island's previous epoch and
+// the one of the island that sends it a migrant are done, so there is no barrier where
+// every thread waits for the slowest island, and a thread with nothing ready sleeps.
+// More threads than islands are not used. The result depends on the seed only, bit for
+// bit, never on the thread count or the scheduling.
 //
 // A child left identical to its parent by crossover and mutation (the elite, and late in
 // a run many others) inherits its parent's cost instead of being evaluated again. For a
@@ -63,8 +65,7 @@ class GeneticAlgorithm {
     double stall_tolerance = 1e-12;
     // Called for every progress_interval-th generation and the last, in order, from the
     // calling thread, with the generation count so far and the best cost. The calls come
-    // in bursts every migration_interval generations, when the islands meet, for the
-    // generations since the last meeting.
+    // in bursts, one per epoch once every island has finished it, for its generations.
     std::function<void(int generation, double best_cost)> progress;
     int progress_interval = 100;
   };
