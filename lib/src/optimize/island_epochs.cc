@@ -71,7 +71,8 @@ void IslandEpochs::Coordinate(const std::function<void(int, int)>& run,
       lock.lock();
       ++merged_;
       stopped_ = !go_on;
-      if (stopped_ || merged_ == epochs_) changed_.notify_all();  // the workers' cue to leave
+      // A merge opens the window by an epoch; a stop or the last merge lets workers leave.
+      changed_.notify_all();
     }
     if (stopped_ || merged_ == epochs_) return;
     if (RunOne(lock, run)) continue;
