@@ -228,9 +228,9 @@ TEST(GeneticAlgorithm, SameSeedSameResultWhateverTheThreadCount) {
 
 TEST(GeneticAlgorithm, AnEarlyStopGivesTheSameResultWhateverTheThreadCount) {
   // Threads run islands into later epochs before the stall is seen; what they did there
-  // must not reach the result, nor the evaluation count.
-  // A migration every generation makes 400 epochs, more than the ring of records the
-  // islands keep (one more than the islands).
+  // must not reach the result, nor the evaluation count. A migration every generation
+  // makes 400 epochs, more than the ring of records the islands keep (one more than the
+  // islands).
   GeneticAlgorithm::Options options = SmallRun();
   options.islands = 6;
   options.stall_generations = 30;

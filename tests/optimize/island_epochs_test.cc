@@ -35,18 +35,21 @@ void RunOnTeam(IslandEpochs& schedule, int threads,
 }
 
 TEST(IslandEpochs, RunsEachTaskOnceAfterItsIslandAndTheOneBeforeIt) {
-  const int islands = 4, epochs = 6;
-  for (int threads : {1, 2, 3, 7}) {
-    for (bool migrate : {true, false}) {
+  const int epochs = 6;
+  for (int islands : {4, 1}) {
+    for (int threads : {1, 2, 3, 7}) {
       Log log(islands, epochs);
-      IslandEpochs schedule(islands, epochs, migrate);
+      IslandEpochs schedule(islands, epochs);
       auto stamp = [&log](std::vector<int>& times, int task) {
         std::lock_guard<std::mutex> lock(log.mutex);
         ASSERT_EQ(times[task], -1) << "task " << task << " ran twice";
         times[task] = log.clock++;
       };
+      // Island 0 is slow, so that another thread would start island 1's next epoch
+      // before island 0's migrant is ready if the schedule let it.
       auto run = [&](int k, int e) {
         stamp(log.started, e * islands + k);
+        if (k == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
         stamp(log.finished, e * islands + k);
       };
       auto merge = [&](int e) {
@@ -63,9 +66,7 @@ TEST(IslandEpochs, RunsEachTaskOnceAfterItsIslandAndTheOneBeforeIt) {
           if (e == 0) continue;
           EXPECT_GT(log.started[task], log.finished[task - islands]) << threads;
           const int sender = (e - 1) * islands + (k + islands - 1) % islands;
-          if (migrate) {
-            EXPECT_GT(log.started[task], log.finished[sender]) << threads;
-          }
+          EXPECT_GT(log.started[task], log.finished[sender]) << threads;
         }
       }
       // Every epoch merged once, in order, after all its islands finished it.
@@ -84,7 +85,7 @@ TEST(IslandEpochs, NoThreadWaitsForTheSlowestIslandOfAnEpoch) {
   // threads reach only if the other thread goes on past epoch 0 without island 0 (a
   // barrier between epochs would hold it until the time-out below).
   const int islands = 4, epochs = 3;
-  IslandEpochs schedule(islands, epochs, true);
+  IslandEpochs schedule(islands, epochs);
   std::mutex mutex;
   std::condition_variable changed;
   bool ahead = false;
@@ -110,7 +111,7 @@ TEST(IslandEpochs, AStoppingMergeEndsTheRun) {
   // the eight, not to the end.
   const int islands = 3, epochs = 8;
   for (int threads : {1, 2, 3}) {
-    IslandEpochs schedule(islands, epochs, true);
+    IslandEpochs schedule(islands, epochs);
     std::mutex mutex;
     int ran = 0;
     auto run = [&](int, int) {
@@ -136,7 +137,7 @@ TEST(IslandEpochs, AStoppingMergeEndsTheRun) {
 TEST(IslandEpochs, StartsNoEpochAWindowPastTheMerge) {
   const int islands = 3, epochs = 40;
   for (int threads : {1, 2, 3}) {
-    IslandEpochs schedule(islands, epochs, true);
+    IslandEpochs schedule(islands, epochs);
     std::mutex mutex;
     int merged = 0, furthest = 0;
     auto run = [&](int, int e) {
@@ -157,7 +158,7 @@ TEST(IslandEpochs, StartsNoEpochAWindowPastTheMerge) {
 }
 
 TEST(IslandEpochs, PassesOnAnExceptionFromAMerge) {
-  IslandEpochs schedule(2, 4, true);
+  IslandEpochs schedule(2, 4);
   std::vector<int> merged;
   auto merge = [&merged](int e) -> bool {
     merged.push_back(e);

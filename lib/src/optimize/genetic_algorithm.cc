@@ -174,7 +174,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   const int interval = options_.migration_interval;
   const int epochs = (generations + interval - 1) / interval;
   const bool migrate = island_count > 1;
-  internal::IslandEpochs schedule(island_count, epochs, migrate);
+  internal::IslandEpochs schedule(island_count, epochs);
   const int window = schedule.Window();
   for (Island& island : islands) island.epochs.resize(window);
   // Epoch e of island k: generations [e I, min((e + 1) I, T)), after taking in the best

@@ -1,25 +1,23 @@
 #include "island_epochs.h"
 
+#include <algorithm>
 #include <thread>
 
 namespace frictune::internal {
 
-IslandEpochs::IslandEpochs(int islands, int epochs, bool migrate)
+IslandEpochs::IslandEpochs(int islands, int epochs)
     : islands_(islands),
       epochs_(epochs),
-      migrate_(migrate),
       taken_(static_cast<std::size_t>(islands) * epochs, 0),
       done_(static_cast<std::size_t>(islands) * epochs, 0) {}
 
 bool IslandEpochs::Ready(int task) const {
   if (taken_[task]) return false;
   const int epoch = task / islands_;
-  if (epoch >= merged_ + Window()) return false;
   if (epoch == 0) return true;
   const int island = task % islands_;
   const int before = (epoch - 1) * islands_;
-  return done_[before + island] &&
-         (!migrate_ || done_[before + (island + islands_ - 1) % islands_]);
+  return done_[before + island] && done_[before + (island + islands_ - 1) % islands_];
 }
 
 bool IslandEpochs::EpochDone(int epoch) const {
@@ -33,9 +31,11 @@ bool IslandEpochs::RunOne(std::unique_lock<std::mutex>& lock,
                           const std::function<void(int, int)>& run) {
   if (stopped_) return false;
   const int total = islands_ * epochs_;
+  // No task past the window may start, so the search for one ends there.
+  const int open = std::min(total, (merged_ + Window()) * islands_);
   int task = first_open_;
-  while (task < total && !Ready(task)) ++task;
-  if (task == total) return false;
+  while (task < open && !Ready(task)) ++task;
+  if (task == open) return false;
   taken_[task] = 1;
   while (first_open_ < total && taken_[first_open_]) ++first_open_;
   lock.unlock();

@@ -14,8 +14,8 @@
 namespace frictune::internal {
 
 // The epochs of a ring of islands as tasks: epoch e of island k needs epoch e - 1 of
-// island k and, when the islands migrate, epoch e - 1 of island k - 1 (the previous one
-// on the ring), whose best individual it takes in. There is no barrier between epochs:
+// island k and of island k - 1 (the previous one on the ring, the island itself when it
+// is alone), whose best individual it takes in. There is no barrier between epochs:
 // a thread takes the first ready task, epoch by epoch, so it waits only when no task is
 // ready, not for the slowest island of an epoch. What a task computes depends on its
 // inputs alone, never on which thread runs it or when.
@@ -31,7 +31,7 @@ namespace frictune::internal {
 // merge of epoch e is over and island k + 1 has taken in island k's migrant of epoch e.
 class IslandEpochs {
  public:
-  IslandEpochs(int islands, int epochs, bool migrate);
+  IslandEpochs(int islands, int epochs);
 
   int Window() const { return islands_ + 1; }
 
@@ -58,7 +58,6 @@ class IslandEpochs {
   bool EpochDone(int epoch) const;
 
   const int islands_, epochs_;
-  const bool migrate_;
   std::mutex mutex_;
   std::condition_variable changed_;  // a task finished, or the run stopped
   std::vector<char> taken_, done_;   // per task, e * islands + k
