@@ -11,22 +11,24 @@ namespace {
 
 enum class State { kFree, kLower, kUpper };
 
-// Minimises over the free variables with the others held: G_FF x_F = g_F - G_FB x_B.
-Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
-                          const std::vector<State>& state, const Eigen::VectorXd& x) {
+// Minimises over the free variables with the others held: G_FF x_F = g_F - G_FB x_B,
+// written into `target` (x where a variable is held).
+void SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
+               const std::vector<State>& state, const Eigen::VectorXd& x,
+               Eigen::VectorXd* target) {
   // Work arrays and the decomposition, kept per thread: a profile evaluation of the
   // separable solver solves a few of these small systems, whose allocations would
   // otherwise cost more than the arithmetic.
   thread_local std::vector<int> free;
   thread_local Eigen::MatrixXd Gff;
-  thread_local Eigen::VectorXd rhs;
+  thread_local Eigen::VectorXd rhs, solution;
   thread_local Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
   free.clear();
   for (int i = 0; i < static_cast<int>(state.size()); ++i) {
     if (state[i] == State::kFree) free.push_back(i);
   }
-  Eigen::VectorXd target = x;
-  if (free.empty()) return target;
+  *target = x;
+  if (free.empty()) return;
   const int n = static_cast<int>(free.size());
   Gff.resize(n, n);
   rhs.resize(n);
@@ -38,9 +40,9 @@ Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
     for (int c = 0; c < n; ++c) Gff(r, c) = G(free[r], free[c]);
   }
   decomposition.compute(Gff);
-  const Eigen::VectorXd solution = decomposition.solve(rhs);
-  for (int r = 0; r < n; ++r) target[free[r]] = solution[r];
-  return target;
+  solution.resize(n);
+  solution = decomposition.solve(rhs);
+  for (int r = 0; r < n; ++r) (*target)[free[r]] = solution[r];
 }
 
 }  // namespace
@@ -48,10 +50,14 @@ Eigen::VectorXd SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
 Eigen::VectorXd BoundedLeastSquares(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
                                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   const int n = static_cast<int>(g.size());
+  thread_local std::vector<State> state;  // scratch, as in SolveFree
+  thread_local Eigen::VectorXd target, product, w;
   // Start at the unconstrained minimum clipped into the box, with the clipped variables
   // on their bounds.
-  std::vector<State> state(n, State::kFree);
-  Eigen::VectorXd x = SolveFree(G, g, state, Eigen::VectorXd::Zero(n));
+  state.assign(n, State::kFree);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  SolveFree(G, g, state, x, &target);
+  x = target;
   for (int i = 0; i < n; ++i) {
     if (x[i] <= lower[i]) {
       x[i] = lower[i];
@@ -66,7 +72,7 @@ Eigen::VectorXd BoundedLeastSquares(const Eigen::MatrixXd& G, const Eigen::Vecto
     // Inner loop: minimise over the free set, stepping back to the box when the minimum
     // leaves it and holding the variable that hit its bound.
     for (int inner = 0; inner <= n; ++inner) {
-      const Eigen::VectorXd target = SolveFree(G, g, state, x);
+      SolveFree(G, g, state, x, &target);
       double step = 1.0;
       int blocking = -1;
       for (int i = 0; i < n; ++i) {
@@ -87,7 +93,8 @@ Eigen::VectorXd BoundedLeastSquares(const Eigen::MatrixXd& G, const Eigen::Vecto
       state[blocking] = at_lower ? State::kLower : State::kUpper;
     }
     // KKT: the descent direction w = g - G x must point out of the box at every bound.
-    const Eigen::VectorXd w = g - G * x;
+    product.noalias() = G * x;
+    w = g - product;
     int release = -1;
     double worst = 1e-13 * scale * std::max(1.0, x.cwiseAbs().maxCoeff());
     for (int i = 0; i < n; ++i) {

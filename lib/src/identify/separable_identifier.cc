@@ -33,6 +33,11 @@ struct Projection {
   Eigen::VectorXd lower, upper;  // of the linear ones
   std::vector<double> point;     // the full vector; entries outside the problem held
   std::int64_t evaluations = 0;
+  // Work arrays of Profile, kept from one evaluation to the next: their sizes do not
+  // change, and allocating them each time cost about a tenth of the solver's time.
+  Eigen::MatrixXd A, G;
+  Eigen::VectorXd b, g, fitted;
+  std::vector<Jet> jets;
 
   // J_e over the rows at the non-linear parameters u (search coordinates), with the
   // best linear ones written into `point`.
@@ -46,9 +51,9 @@ struct Projection {
     // The torque is linear in the linear parameters, so with them at 0 its value is the
     // offset and its derivatives (jets seeded on kChunk linear parameters at a time) are
     // the columns of the design matrix, exactly.
-    Eigen::MatrixXd A(n, m);
-    Eigen::VectorXd b(n);
-    std::vector<Jet> jets(point.size());
+    A.resize(n, m);
+    b.resize(n);
+    jets.resize(point.size());
     for (std::size_t i = 0; i < point.size(); ++i) jets[i] = Jet(point[i]);
     for (int first = 0; first < std::max(m, 1); first += kChunk) {
       for (int j = 0; j < m; ++j) {
@@ -62,13 +67,14 @@ struct Projection {
     }
     // A coefficient-wise product: for these few columns Eigen's blocked GEMM (which forks
     // threads wherever Eigen is built with OpenMP) costs more than the product itself.
-    const Eigen::MatrixXd G = A.transpose().lazyProduct(A);
-    const Eigen::VectorXd g = A.transpose() * b;
+    G.noalias() = A.transpose().lazyProduct(A);
+    g.noalias() = A.transpose() * b;
     const Eigen::VectorXd theta = BoundedLeastSquares(G, g, lower, upper);
     for (int j = 0; j < m; ++j) point[linear[j]] = theta[j];
     // The residuals themselves, not the quadratic form, which cancels sum |T|^2 down to
     // J_e and would lose digits Brent needs.
-    return 0.5 * (b - A * theta).squaredNorm();
+    fitted.noalias() = A * theta;
+    return 0.5 * (b - fitted).squaredNorm();
   }
 };
 
