@@ -11,6 +11,11 @@ namespace {
 
 enum class State { kFree, kLower, kUpper };
 
+// The smallest pivot of the Cholesky factorisation, relative to the largest, below which
+// the free block counts as possibly rank-deficient: a condition number of about 1e10,
+// far above rounding (1e-16) and far below any system the data determine well.
+constexpr double kClearlyFullRank = 1e-10;
+
 // Minimises over the free variables with the others held: G_FF x_F = g_F - G_FB x_B,
 // written into `target` (x where a variable is held).
 void SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
@@ -22,6 +27,7 @@ void SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
   thread_local std::vector<int> free;
   thread_local Eigen::MatrixXd Gff;
   thread_local Eigen::VectorXd rhs, solution;
+  thread_local Eigen::LDLT<Eigen::MatrixXd> cholesky;
   thread_local Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
   free.clear();
   for (int i = 0; i < static_cast<int>(state.size()); ++i) {
@@ -39,9 +45,21 @@ void SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
     }
     for (int c = 0; c < n; ++c) Gff(r, c) = G(free[r], free[c]);
   }
-  decomposition.compute(Gff);
+  // The Cholesky factorisation (LDL^T, pivoted) when the free block is clearly of full
+  // rank, as whenever the data constrain every free variable: for these few unknowns it
+  // costs a fraction of the orthogonal one. Otherwise the complete orthogonal
+  // decomposition, whose minimum-norm solution leaves alone the directions the data do
+  // not constrain.
+  cholesky.compute(Gff);
+  const Eigen::VectorXd& pivots = cholesky.vectorD();
   solution.resize(n);
-  solution = decomposition.solve(rhs);
+  if (cholesky.info() == Eigen::Success &&
+      pivots.minCoeff() > kClearlyFullRank * pivots.maxCoeff()) {
+    solution = cholesky.solve(rhs);
+  } else {
+    decomposition.compute(Gff);
+    solution = decomposition.solve(rhs);
+  }
   for (int r = 0; r < n; ++r) (*target)[free[r]] = solution[r];
 }
 
