@@ -80,7 +80,7 @@ TEST(BoundedLeastSquares, IsTheLeastSquaresSolutionWhenNoBoundBinds) {
     const Eigen::VectorXd expected = a.colPivHouseholderQr().solve(b);
     const Eigen::VectorXd x = Solve(a, b, -wide, wide);
     // Random columns of 30 rows: a condition number of a few, so both solutions agree
-    // to a few hundred rounding errors.
+    // to a few thousand rounding errors (1e-12 relative) at most.
     EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm()) << "trial " << trial;
   }
 }

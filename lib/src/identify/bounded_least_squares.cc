@@ -52,7 +52,6 @@ void SolveFree(const Eigen::MatrixXd& G, const Eigen::VectorXd& g,
   // not constrain.
   cholesky.compute(Gff);
   const Eigen::VectorXd& pivots = cholesky.vectorD();
-  solution.resize(n);
   if (cholesky.info() == Eigen::Success &&
       pivots.minCoeff() > kClearlyFullRank * pivots.maxCoeff()) {
     solution = cholesky.solve(rhs);
