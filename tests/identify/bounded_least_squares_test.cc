@@ -63,8 +63,10 @@ Eigen::VectorXd BruteForce(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
       x[free[k]] = solution[k];
       feasible &= solution[k] >= lower[free[k]] && solution[k] <= upper[free[k]];
     }
-    if (feasible && HalfSquaredResidual(a, b, x) < best_cost) {
-      best_cost = HalfSquaredResidual(a, b, x);
+    if (!feasible) continue;
+    const double cost = HalfSquaredResidual(a, b, x);
+    if (cost < best_cost) {
+      best_cost = cost;
       best = x;
     }
   }
