@@ -14,6 +14,9 @@ frictune_add_benchmark(csv_reader_benchmark csv_reader_benchmark.cc)
 frictune_add_benchmark(report_benchmark report_benchmark.cc)
 
 frictune_add_benchmark(genetic_identify_benchmark genetic_identify_benchmark.cc)
+# BM_BreedingAlone times the GA's operators, which lib/src/optimize keeps to itself.
+target_include_directories(genetic_identify_benchmark PRIVATE
+  ${PROJECT_SOURCE_DIR}/lib/src/optimize)
 
 # pagmo2's sga on the same problem, timed in the same run; optional (Debian libpagmo-dev).
 find_package(pagmo QUIET)

@@ -1,8 +1,8 @@
 // The genetic-algorithm identifier on the 100-sample Table 2 sweep, on 1 and 2 threads
 // and the default, beside the floor of the same number of bare cost evaluations, the
 // GA on the base model written out by hand (and all three interleaved run by run,
-// BM_GaInterleaved), one thread against two interleaved (BM_GaScaling) and pagmo2's sga
-// on the same problem.
+// BM_GaInterleaved), the GA's breeding alone against that floor (BM_BreedingAlone), one
+// thread against two interleaved (BM_GaScaling) and pagmo2's sga on the same problem.
 //
 //   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
 //
@@ -23,6 +23,7 @@
 #include "frictune/identify/genetic_identifier.h"
 #include "frictune/identify/model_data.h"
 #include "frictune/identify/objective.h"
+#include "genetic_operators.h"
 
 #ifdef FRICTUNE_HAVE_PAGMO
 #include <pagmo/algorithms/sga.hpp>
@@ -257,6 +258,73 @@ void BM_GaInterleaved(benchmark::State& state) {
   state.counters["ga/base_cpu"] = ga.cpu / base.cpu;
 }
 BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
+    ->Iterations(kSeeds);
+
+// The GA's breeding alone, with the shipped operators and nothing else: a run's worth of
+// generations of frictune's GA (four islands of 75, T = 10,000, the p_m schedule, decade
+// steps) bred from populations whose genes are drawn in the box and whose terms and costs
+// are evaluated once, then never again, so that no evaluation, decoding or bookkeeping
+// is timed. Seed by seed, it alternates with the floor of run s's evaluations, and
+// `breed/floor` is the share of the floor that breeding alone takes. Since the GA is
+// its evaluations plus its breeding plus more, GA / floor >= 1 + breed/floor: a GA
+// within 1.3 x of its floor needs breed/floor <= 0.3 before anything else it does.
+void BM_BreedingAlone(benchmark::State& state) {
+  static std::vector<std::int64_t> evaluations;  // of the GA's run of seeds 1-10
+  if (evaluations.empty()) {
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      evaluations.push_back(RunGa(kFrictune, 1, seed).evaluations);
+    }
+  }
+  const BoxProblem box = BasePathBox();
+  const GeneticAlgorithm::Options options;
+  const int d = box.Dimension();
+  const int size = options.population / options.islands;
+  Times breed, floor;
+  std::int64_t bred = 0;
+  std::size_t run = 0;
+  for (auto _ : state) {
+    std::vector<internal::Population> parents, children;
+    std::vector<internal::Rng> streams;
+    for (int k = 0; k < options.islands; ++k) {
+      streams.emplace_back(1000 * (run + 1) + k);
+      parents.emplace_back(size, d, 2);
+      children.emplace_back(size, d, 2);
+      for (int i = 0; i < size; ++i) {
+        double* x = parents[k].Genes(i);
+        for (int j = 0; j < d; ++j) {
+          x[j] = box.lower[j] + internal::UnitDraw(streams[k]) * (box.upper[j] - box.lower[j]);
+        }
+        for (int b = 0; b < 2; ++b) parents[k].Terms(i)[b] = box.block_cost(b, x);
+        parents[k].costs[i] = parents[k].Terms(i)[0] + parents[k].Terms(i)[1];
+      }
+    }
+    const Times start = Times::Now();
+    for (int t = 1; t < options.generations; ++t) {
+      const double p_m = internal::MutationProbability(options, t - 1);
+      for (int k = 0; k < options.islands; ++k) {
+        internal::Breed(options, p_m, box.lower.data(), box.upper.data(), box.block_of.data(),
+                        streams[k], parents[k], &children[k]);
+        std::swap(parents[k], children[k]);
+      }
+    }
+    benchmark::DoNotOptimize(parents.data());
+    const Times breed_end = Times::Now();
+    benchmark::DoNotOptimize(BareCosts(evaluations[run % evaluations.size()]));
+    const Times floor_end = Times::Now();
+    breed += breed_end - start;
+    floor += floor_end - breed_end;
+    bred += static_cast<std::int64_t>(options.generations - 1) * options.population;
+    state.SetIterationTime((breed_end - start).wall);
+    ++run;
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["breed_ms"] = 1e3 * breed.wall / runs;
+  state.counters["floor_ms"] = 1e3 * floor.wall / runs;
+  state.counters["breed_ns"] = 1e9 * breed.wall / static_cast<double>(bred);
+  state.counters["breed/floor"] = breed.wall / floor.wall;
+  state.counters["breed/floor_cpu"] = breed.cpu / floor.cpu;
+}
+BENCHMARK(BM_BreedingAlone)->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(kSeeds);
 
 // One thread against `threads` (0 = the default), interleaved seed by seed: run s on one
