@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,15 +46,16 @@ inline std::string ReadText(const std::string& path) {
 
 inline nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadText(path)); }
 
-// A file name under the system's temporary folder for the running test suite:
-// frictune_SUITE_PID_NAME. The process id keeps concurrent runs of the suite (two build
-// folders) apart, the suite keeps suites that use the same name apart.
+// A path for the running test's file `name`, in a folder of the test process's own
+// (frictune_tests_PID under the system's temporary folder, so that concurrent runs of
+// the suite stay apart) that is removed when the process exits. The name starts with
+// the test's suite and name, so that no two tests share a file.
 inline std::string TempPath(const std::string& name) {
+  static const ScratchFolder folder("tests");
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string suite = test ? test->test_suite_name() : "suite";
-  return (std::filesystem::temp_directory_path() /
-          ("frictune_" + suite + "_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  std::string owner = test ? std::string(test->test_suite_name()) + "." + test->name() : "none";
+  std::replace(owner.begin(), owner.end(), '/', '_');  // parameterised tests' names
+  return folder.Path(owner + "_" + name);
 }
 
 }  // namespace frictune::testing

@@ -6,11 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "apps/run_frictune.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
@@ -21,24 +20,11 @@ using testing::Frictune;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    // The process id keeps concurrent runs of the suite (two build folders) apart.
-    folder_ = std::filesystem::temp_directory_path() /
-              ("frictune_cli_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
-
-  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
+  std::string Path(const std::string& name) const { return testing::TempPath(name); }
   std::string Write(const std::string& name, const std::string& text) const {
     std::ofstream(Path(name)) << text;
     return Path(name);
   }
-
-  std::filesystem::path folder_;
 };
 
 TEST_F(Cli, GenerateThenIdentifyRecoversTheParametersAndWritesJson) {

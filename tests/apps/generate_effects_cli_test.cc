@@ -2,7 +2,6 @@
 // identify --add and the fit file read back by generate and simulate.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -61,7 +60,6 @@ TEST(EffectsCli, ListsEveryEffectWithItsParametersColumnsAndPhysics) {
     }
     EXPECT_NE(run.output.find(info.name + ": " + info.physics), std::string::npos) << info.name;
   }
-  std::filesystem::remove(json_path);
 }
 
 // Bounds scale with the data given: the drag bound is 2 tau / v_max^2 of that file.
@@ -79,7 +77,6 @@ TEST(EffectsCli, BoundsScaleWithTheDataGiven) {
     EXPECT_GT(upper, 2.0 * 11.87 / 25.0);
     EXPECT_LT(upper, 2.0 * 12.07 / 25.0);
   }
-  std::filesystem::remove(json_path);
 }
 
 TEST(GenerateEffectsCli, WritesTheColumnsTheEffectsNeedAndRecordsTheModel) {
@@ -98,8 +95,6 @@ TEST(GenerateEffectsCli, WritesTheColumnsTheEffectsNeedAndRecordsTheModel) {
   EXPECT_GT(json["params"]["cq_pos"].get<double>(), 0.0);  // the default drag
   EXPECT_EQ(json["rows"], 400);
   EXPECT_EQ(json["motion"]["samples_per_speed"], 20);
-  std::filesystem::remove(csv);
-  std::filesystem::remove(json_path);
 }
 
 TEST(GenerateEffectsCli, TimeOrderedMotionsWriteTimeAndWarnWhatTheDataCannotShow) {
@@ -113,7 +108,6 @@ TEST(GenerateEffectsCli, TimeOrderedMotionsWriteTimeAndWarnWhatTheDataCannotShow
   ASSERT_EQ(constant.exit_code, 0) << constant.output;
   EXPECT_NE(constant.output.find("warning: temperature is constant"), std::string::npos)
       << constant.output;
-  std::filesystem::remove(csv);
 }
 
 // Every bad command-line value exits 2 and names the option and the value.
@@ -167,7 +161,6 @@ TEST(GenerateEffectsCli, IdentifyWarnsAndFlagsWhatOneTemperatureCannotDetermine)
   EXPECT_NE(run.output.find("poorly identified: kv_temp: the data hold a single temperature"),
             std::string::npos)
       << run.output;
-  std::filesystem::remove(csv);
 }
 
 // identify --json, then generate --params and simulate --friction read the same model and
@@ -196,7 +189,6 @@ TEST(GenerateEffectsCli, FitFileRoundTripsThroughGenerateAndSimulate) {
                                           " --friction " + fit + " --duration 1 --json " + sim);
   ASSERT_EQ(simulate.exit_code, 0) << simulate.output;
   ExpectFiniteMetrics(ReadJson(sim));
-  for (const std::string& path : {csv, fit, again, record, sim}) std::filesystem::remove(path);
 }
 
 // A one-branch sweep leaves the other branch null in the fit file; read back, that branch
@@ -219,7 +211,6 @@ TEST(GenerateEffectsCli, OneBranchFitWithNullsReadsBack) {
   EXPECT_EQ(params["cq_neg"], fitted["params"]["cq_pos"]);
   EXPECT_EQ(params["Fc_neg"], fitted["params"]["Fc_pos"]);
   EXPECT_EQ(ReadJson(record)["model"], fitted["model"]);
-  for (const std::string& path : {csv, fit, record}) std::filesystem::remove(path);
 }
 
 // LuGre in the plant: simulate runs with a fit file that carries it, and its metrics are
@@ -238,8 +229,6 @@ TEST(GenerateEffectsCli, SimulateRunsWithALugreFit) {
                                           " --friction " + fit + " --duration 1 --json " + sim);
   ASSERT_EQ(simulate.exit_code, 0) << simulate.output;
   ExpectFiniteMetrics(ReadJson(sim));
-  std::filesystem::remove(fit);
-  std::filesystem::remove(sim);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // messages. What the pages draw is tested in a browser (tests/report/report_browser_test.cc).
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,7 +46,6 @@ TEST(ReportCli, SavedResultRendersTheSamePageAsReport) {
   const CommandResult report = Frictune("report " + json + " -o " + saved);
   ASSERT_EQ(report.exit_code, 0) << report.output;
   EXPECT_EQ(ReadText(direct), ReadText(saved));
-  for (const auto& path : {json, direct, saved}) std::filesystem::remove(path);
 }
 
 TEST(ReportCli, SimulateJsonCarriesEveryControlSample) {
@@ -58,7 +56,6 @@ TEST(ReportCli, SimulateJsonCarriesEveryControlSample) {
   EXPECT_EQ(result["trajectory"]["t"].size(), 1001u);  // 1 s at 1 kHz, both ends
   EXPECT_DOUBLE_EQ(result["trajectory"]["t"][1000].get<double>(), 1.0);
   EXPECT_EQ(result["trajectory"]["u_hat"].size(), 1001u);
-  std::filesystem::remove(json);
 }
 
 TEST(ReportCli, BadInputsExitWithTheRightCodeAndSayWhy) {
@@ -78,7 +75,6 @@ TEST(ReportCli, BadInputsExitWithTheRightCodeAndSayWhy) {
   EXPECT_EQ(unparsable.exit_code, 1);
   EXPECT_NE(unparsable.output.find("not valid JSON"), std::string::npos) << unparsable.output;
   EXPECT_FALSE(std::filesystem::exists(out));
-  for (const auto& path : {no_kind, broken}) std::filesystem::remove(path);
 }
 
 }  // namespace

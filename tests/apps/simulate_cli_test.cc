@@ -1,7 +1,6 @@
 // End-to-end tests of frictune simulate: exit codes, messages, JSON and CSV outputs.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -49,13 +48,10 @@ TEST(SimulateCli, WritesTheContractsJsonKeysAndTheTimeSeries) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 2001);  // 2 s at 1 kHz, both ends
-  std::filesystem::remove(json_path);
-  std::filesystem::remove(csv_path);
 }
 
 TEST(SimulateCli, BadValueFailsWithOneLineNamingTheKeyAndLeavesNoFile) {
   const std::string json_path = TempPath("bad.json");
-  std::filesystem::remove(json_path);
   const CommandResult run = Simulate("--set plant.rotor_inertia=-1 --json " + json_path);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.output,
@@ -99,13 +95,11 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
   EXPECT_EQ(in_file.exit_code, 1);
   EXPECT_EQ(in_file.output,
             "error: " + config + ": control.sample_time must be > 0, while 0 was given\n");
-  std::filesystem::remove(config);
   const std::string bad_fit = TempPath("bad_fit.json");
   std::ofstream(bad_fit) << "{\"params\": 3}";
   const CommandResult file = Simulate("--friction " + bad_fit + " --duration 0.01");
   EXPECT_EQ(file.exit_code, 1) << file.output;
   EXPECT_NE(file.output.find(bad_fit), std::string::npos) << file.output;
-  std::filesystem::remove(bad_fit);
 }
 
 TEST(SimulateCli, FlagsThatDoNotApplyWarn) {
@@ -139,7 +133,6 @@ TEST(SimulateCli, CompensationOnIsTheSameThroughTheFlagAndSet) {
 // A loop unstable enough to leave the finite numbers stops with exit 1 and says when.
 TEST(SimulateCli, ADivergedRunExitsOneSayingWhen) {
   const std::string json_path = TempPath("diverged.json");
-  std::filesystem::remove(json_path);
   const CommandResult run =
       Simulate("--controller pid --set pid.kp=1e308 --current-limit 1e308 --json " + json_path);
   EXPECT_EQ(run.exit_code, 1);
@@ -155,8 +148,6 @@ TEST(SimulateCli, SeedChangesOnlyNoisyRuns) {
   std::ifstream fa(a), fb(b);
   const nlohmann::json ja = nlohmann::json::parse(fa), jb = nlohmann::json::parse(fb);
   EXPECT_NE(ja["metrics"]["iae"], jb["metrics"]["iae"]);
-  std::filesystem::remove(a);
-  std::filesystem::remove(b);
 }
 
 }  // namespace

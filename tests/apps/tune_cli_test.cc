@@ -2,9 +2,7 @@
 // and the written configuration reproducing the reported metrics under simulate.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>

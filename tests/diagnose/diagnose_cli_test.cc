@@ -2,30 +2,23 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/run_frictune.h"
+#include "scratch_files.h"
 #include "test_support.h"
 
 namespace frictune {
 namespace {
 
 using testing::Frictune;
-
-std::string Folder() {
-  const auto folder = std::filesystem::temp_directory_path() / ("frictune_diagnose_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
-  return folder.string();
-}
+using testing::TempPath;
 
 TEST(DiagnoseCli, WritesTheContractKeysOnAMeasuredSweep) {
-  const std::string json_path = Folder() + "/drive1.json";
+  const std::string json_path = TempPath("drive1.json");
   const auto run = Frictune("diagnose " + testing::SourcePath("data/measured/rvimlab_tro2021_drive1_steady_state.csv") +
                             " --quiet --json " + json_path);
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -40,20 +33,18 @@ TEST(DiagnoseCli, WritesTheContractKeysOnAMeasuredSweep) {
   EXPECT_TRUE(json["candidates"][0]["rms"].is_number());
   EXPECT_TRUE(json["missing_effect"].is_null() || json["missing_effect"].is_string());
   EXPECT_TRUE(json["remaining_structure"].is_boolean());
-  std::filesystem::remove(json_path);
 }
 
 TEST(DiagnoseCli, BadDataNamesFileLineAndColumn) {
-  const std::string path = Folder() + "/bad.csv";
+  const std::string path = TempPath("bad.csv");
   std::ofstream(path) << "speed,torque\n1,2\n2,abc\n";
   const auto run = Frictune("diagnose " + path + " --quiet");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find(path + ":3:"), std::string::npos) << run.output;
-  std::filesystem::remove(path);
 }
 
 TEST(DiagnoseCli, TooLittleDataToCrossValidateSaysSo) {
-  const std::string path = Folder() + "/short.csv";
+  const std::string path = TempPath("short.csv");
   std::ofstream out(path);
   out << "speed,torque\n";
   for (int k = 1; k <= 6; ++k) out << 0.1 * k << "," << 1 + 0.1 * k << "\n" << -0.1 * k << "," << -1 - 0.1 * k << "\n";
@@ -61,7 +52,6 @@ TEST(DiagnoseCli, TooLittleDataToCrossValidateSaysSo) {
   const auto run = Frictune("diagnose " + path + " --quiet");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("too little data to cross-validate"), std::string::npos) << run.output;
-  std::filesystem::remove(path);
 }
 
 TEST(DiagnoseCli, ABadModelIsAUsageError) {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
+#include "scratch_files.h"
 
 namespace frictune {
 namespace {
@@ -19,10 +19,8 @@ std::string Slurp(const std::filesystem::path& path) {
 }
 
 TEST(WriteFileAtomically, ReplacesTheFileAndLeavesNoTemporary) {
-  const auto folder = std::filesystem::temp_directory_path() /
-                      ("frictune_output_file_test_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  const testing::ScratchFolder scratch("output_file_test");
+  const std::filesystem::path folder = scratch.Path();
   const auto path = folder / "out.json";
   WriteFileAtomically(path.string(), "first");
   WriteFileAtomically(path.string(), "second");
@@ -30,7 +28,6 @@ TEST(WriteFileAtomically, ReplacesTheFileAndLeavesNoTemporary) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder),
                           std::filesystem::directory_iterator()),
             1);
-  std::filesystem::remove_all(folder);
 }
 
 TEST(WriteFileAtomically, FailsWithThePathForAMissingFolder) {

@@ -3,7 +3,6 @@
 // not blank, and a 30,000-row report small and quick to draw.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -49,7 +48,6 @@ nlohmann::json ExpectRendered(const std::string& html, std::size_t charts) {
   // covers less, in a handful of colours.
   EXPECT_GT(ink.painted_share, 0.02) << png;
   EXPECT_GT(ink.colours, 50) << png;
-  std::filesystem::remove(png);
   return run.status;
 }
 
@@ -72,8 +70,6 @@ TEST(ReportBrowser, PageWhoseScriptFailsIsCaught) {
   ASSERT_FALSE(run.status.is_null());
   EXPECT_EQ(run.status.at("charts"), 0);
   EXPECT_FALSE(run.status.at("errors").empty());
-  std::filesystem::remove(html);
-  std::filesystem::remove(html + ".png");
 }
 
 TEST(ReportBrowser, IdentifyPageDrawsFitResidualAndConvergence) {
@@ -82,7 +78,6 @@ TEST(ReportBrowser, IdentifyPageDrawsFitResidualAndConvergence) {
                                      " --generations 200 --quiet --report " + html);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   ExpectRendered(html, 3);
-  std::filesystem::remove(html);
 }
 
 TEST(ReportBrowser, ComparePageDrawsEveryMethod) {
@@ -96,7 +91,6 @@ TEST(ReportBrowser, ComparePageDrawsEveryMethod) {
   if (!status.is_null()) {
     EXPECT_EQ(status["series_with_data"][0], 1 + 2 * 3);
   }
-  std::filesystem::remove(html);
 }
 
 TEST(ReportBrowser, SimulatePagesOfOneRunAndOfTwoControllersOverlaid) {
@@ -114,7 +108,6 @@ TEST(ReportBrowser, SimulatePagesOfOneRunAndOfTwoControllersOverlaid) {
   if (!status.is_null()) {
     EXPECT_EQ(status["series_with_data"], nlohmann::json({3, 2, 2, 2}));
   }
-  for (const auto& path : {one, two, anftsm, smc}) std::filesystem::remove(path);
 }
 
 // The diagnose and tune pages from results with the fields docs/report.md lists.
@@ -158,7 +151,6 @@ TEST(ReportBrowser, DiagnosePageDrawsResidualPerSignalAndTheFitBeforeAndAfter) {
   WriteFileAtomically(html, RenderHtmlReport({result}));
   // Residual against speed and against temperature, then the fit.
   ExpectRendered(html, 3);
-  std::filesystem::remove(html);
 }
 
 TEST(ReportBrowser, TunePageDrawsTheObjectiveAndEachScenarioBeforeAndAfter) {
@@ -191,7 +183,6 @@ TEST(ReportBrowser, TunePageDrawsTheObjectiveAndEachScenarioBeforeAndAfter) {
   WriteFileAtomically(html, RenderHtmlReport({result}));
   // The objective per generation, then error and current of the one scenario.
   ExpectRendered(html, 3);
-  std::filesystem::remove(html);
 }
 
 TEST(ReportBrowser, ThirtyThousandRowReportIsUnderTenMegabytesAndDrawsInUnderThreeSeconds) {
@@ -212,8 +203,6 @@ TEST(ReportBrowser, ThirtyThousandRowReportIsUnderTenMegabytesAndDrawsInUnderThr
     fastest = std::min(fastest, status.at("draw_ms").get<double>());
   }
   EXPECT_LT(fastest, 3000.0);
-  std::filesystem::remove(csv);
-  std::filesystem::remove(html);
 }
 
 }  // namespace
