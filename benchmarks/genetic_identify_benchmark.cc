@@ -266,8 +266,9 @@ BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
 // are evaluated once, then never again, so that no evaluation, decoding or bookkeeping
 // is timed. Seed by seed, it alternates with the floor of run s's evaluations, and
 // `breed/floor` is the share of the floor that breeding alone takes. Since the GA is
-// its evaluations plus its breeding plus more, GA / floor >= 1 + breed/floor: a GA
-// within 1.3 x of its floor needs breed/floor <= 0.3 before anything else it does.
+// its evaluations (which take about the floor's time) plus its breeding plus more,
+// GA / floor is at least about 1 + breed/floor: a GA within 1.3 x of its floor needs
+// breed/floor below 0.3 before anything else it does.
 void BM_BreedingAlone(benchmark::State& state) {
   static std::vector<std::int64_t> evaluations;  // of the GA's run of seeds 1-10
   if (evaluations.empty()) {
