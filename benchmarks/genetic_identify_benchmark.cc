@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -118,18 +119,25 @@ double BareCosts(std::int64_t evaluations) {
   return sum;
 }
 
-// The floor: as many bare J_e evaluations as the GA makes over seeds 1-10 (its
-// `evaluations`, a branch term counting one half), divided by 10: the time of one run
-// if the GA cost nothing but its evaluations.
-void BM_CostFloor(benchmark::State& state) {
-  const Variant variant = static_cast<Variant>(state.range(0));
-  static std::int64_t counts[2] = {0, 0};
-  if (counts[variant] == 0) {
+// The `evaluations` of the GA's runs of seeds 1-10 on one thread (a branch term counting
+// one half), run once per variant.
+const std::vector<std::int64_t>& GaEvaluations(Variant variant) {
+  static std::vector<std::int64_t> counts[2];
+  if (counts[variant].empty()) {
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-      counts[variant] += RunGa(variant, 1, seed).evaluations;
+      counts[variant].push_back(RunGa(variant, 1, seed).evaluations);
     }
   }
-  const std::int64_t evaluations = counts[variant] / kSeeds;
+  return counts[variant];
+}
+
+// The floor: as many bare J_e evaluations as the GA makes over seeds 1-10, divided by
+// 10: the time of one run if the GA cost nothing but its evaluations.
+void BM_CostFloor(benchmark::State& state) {
+  const Variant variant = static_cast<Variant>(state.range(0));
+  const std::vector<std::int64_t>& counts = GaEvaluations(variant);
+  const std::int64_t evaluations =
+      std::accumulate(counts.begin(), counts.end(), std::int64_t{0}) / kSeeds;
   for (auto _ : state) benchmark::DoNotOptimize(BareCosts(evaluations));
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
@@ -270,15 +278,11 @@ BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
 // GA / floor is at least about 1 + breed/floor: a GA within 1.3 x of its floor needs
 // breed/floor below 0.3 before anything else it does.
 void BM_BreedingAlone(benchmark::State& state) {
-  static std::vector<std::int64_t> evaluations;  // of the GA's run of seeds 1-10
-  if (evaluations.empty()) {
-    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-      evaluations.push_back(RunGa(kFrictune, 1, seed).evaluations);
-    }
-  }
+  const std::vector<std::int64_t>& evaluations = GaEvaluations(kFrictune);
   const BoxProblem box = BasePathBox();
   const GeneticAlgorithm::Options options;
   const int d = box.Dimension();
+  const int blocks = box.Blocks();
   const int size = options.population / options.islands;
   Times breed, floor;
   std::int64_t bred = 0;
@@ -288,15 +292,16 @@ void BM_BreedingAlone(benchmark::State& state) {
     std::vector<internal::Rng> streams;
     for (int k = 0; k < options.islands; ++k) {
       streams.emplace_back(1000 * (run + 1) + k);
-      parents.emplace_back(size, d, 2);
-      children.emplace_back(size, d, 2);
+      parents.emplace_back(size, d, blocks);
+      children.emplace_back(size, d, blocks);
       for (int i = 0; i < size; ++i) {
         double* x = parents[k].Genes(i);
         for (int j = 0; j < d; ++j) {
           x[j] = box.lower[j] + internal::UnitDraw(streams[k]) * (box.upper[j] - box.lower[j]);
         }
-        for (int b = 0; b < 2; ++b) parents[k].Terms(i)[b] = box.block_cost(b, x);
-        parents[k].costs[i] = parents[k].Terms(i)[0] + parents[k].Terms(i)[1];
+        double* terms = parents[k].Terms(i);
+        for (int b = 0; b < blocks; ++b) terms[b] = box.block_cost(b, x);
+        parents[k].costs[i] = std::accumulate(terms, terms + blocks, 0.0);
       }
     }
     const Times start = Times::Now();
