@@ -174,7 +174,7 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
           ->check(CLI::Range(2, 50))
           ->capture_default_str()};
   command->add_option("--jobs", options->jobs, "Joints analysed at once (0 = every core)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->configurable(false);
   command->add_flag("--quiet", options->settings.quiet, "No progress on stderr")

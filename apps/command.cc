@@ -49,6 +49,21 @@ void WriteResult(const std::string& kind, const std::string& input, nlohmann::js
 
 namespace {
 
+// A finite number that is above `minimum`, or equal to it when `inclusive`.
+CLI::Validator SignRule(double minimum, bool inclusive, const std::string& name) {
+  const std::string rule = std::string(inclusive ? ">= " : "> ") + Format("%g", minimum);
+  return CLI::Validator(
+      [minimum, inclusive, rule](std::string& text) -> std::string {
+        double value = 0.0;
+        if (ParseNumber(text, &value) != NumberParse::kOk ||
+            !(inclusive ? value >= minimum : value > minimum)) {
+          return "must be a finite number " + rule + ", while '" + text + "' was given";
+        }
+        return "";
+      },
+      name);
+}
+
 // Checks one drive value while parsing, with Drive::Validate on a default drive that has
 // only this field changed, so a bad value is a usage error naming the option.
 CLI::Validator DriveCheck(double Drive::*field) {
@@ -69,6 +84,9 @@ CLI::Validator DriveCheck(double Drive::*field) {
 }
 
 }  // namespace
+
+CLI::Validator Positive() { return SignRule(0.0, false, "POSITIVE"); }
+CLI::Validator NonNegative() { return SignRule(0.0, true, "NONNEGATIVE"); }
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {
   command.add_option("--gear-ratio", drive->gear_ratio,

@@ -265,35 +265,35 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
   auto* samples = command
                       ->add_option("--samples-per-speed", options->settings.samples_per_speed,
                                    "sweep, segments: samples at each speed")
-                      ->check(CLI::PositiveNumber)
+                      ->check(Positive())
                       ->capture_default_str()
                       ->group(motion);
   command->add_option("--sample-time", options->settings.sample_time, "Time between samples [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(motion);
   auto* ramp = command
                    ->add_option("--ramp-time", options->settings.ramp_time,
                                 "segments: ramp between speeds [s]")
-                   ->check(CLI::NonNegativeNumber)
+                   ->check(NonNegative())
                    ->capture_default_str()
                    ->group(motion);
   auto* duration = command
                        ->add_option("--duration", options->settings.duration,
                                     "sinusoid, reversals: length of the log [s]")
-                       ->check(CLI::PositiveNumber)
+                       ->check(Positive())
                        ->capture_default_str()
                        ->group(motion);
   auto* peak = command
                    ->add_option("--peak-speed", options->settings.peak_speed,
                                 "sinusoid, reversals: speed amplitude [rad/s]")
-                   ->check(CLI::PositiveNumber)
+                   ->check(Positive())
                    ->capture_default_str()
                    ->group(motion);
   auto* frequency = command
                         ->add_option("--frequency", options->settings.frequency,
                                      "sinusoid, reversals: cycles per second [Hz]")
-                        ->check(CLI::PositiveNumber)
+                        ->check(Positive())
                         ->capture_default_str()
                         ->group(motion);
   command->add_option("--start-position", options->settings.start_position,
@@ -319,7 +319,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->add_option("--repeats", options->settings.repeats,
                    "Passes of the motion at each payload; with --temperature, every speed\n"
                    "is then seen at several temperatures")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(motion);
   command
@@ -329,7 +329,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->check(Checked("LIST", [](const std::string& text) { ParseColumns(text); }))
       ->group(motion);
   command->add_option("--noise", options->noise_sd, "Gaussian torque noise sd [N*m]")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Noise seed")->capture_default_str();
   command->add_option("--column", options->column,

@@ -144,12 +144,12 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->group(ga);
   command.add_option("--stall", p.ga.stall_generations,
                      "Stop when J_e has not improved in this many generations (0 = off)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->group(ga);
   command.add_option("--threads", p.ga.threads,
                      "Threads, one island each at most (0 = all cores); never changes the result")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->group(ga);
 
@@ -172,26 +172,26 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->group(ceres);
   command.add_option("--loss-scale", p.ceres.loss_scale,
                      "Residual [N*m] where the loss starts to discount a row (0 = 1 % of max|torque|)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--max-iterations", p.ceres.max_iterations, "Ceres iteration limit")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--function-tolerance", p.ceres.function_tolerance,
                      "Ceres stops when |delta cost| / cost falls below this")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--gradient-tolerance", p.ceres.gradient_tolerance,
                      "Ceres stops when the max |projected gradient| falls below this")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--parameter-tolerance", p.ceres.parameter_tolerance,
                      "Ceres stops when the relative step falls below this")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str()
       ->group(ceres);
 
@@ -205,11 +205,11 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(nlopt);
   command.add_option("--xtol", p.nlopt.relative_x_tolerance, "NLopt relative x tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->group(nlopt);
   command.add_option("--ftol", p.nlopt.relative_f_tolerance, "NLopt relative J_e tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str()
       ->group(nlopt);
 }

@@ -59,12 +59,12 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
                       "failed row, a result of a joint not in it is left out");
   command
       ->add_option("--drift-z", options->drift.z_threshold, "|z| at which a change is significant")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command
       ->add_option("--drift-relative", options->drift.relative_threshold,
                    "|change| / |reference| at which a change matters (0.10 = 10 %)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command
       ->add_option("--list", options->list,

@@ -176,6 +176,39 @@ TEST_F(Cli, BadDriveAndSpeedValuesExitTwoNamingTheOption) {
   EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
 }
 
+// A number option with a sign rule states the rule and the value given, and takes no
+// "nan" or "inf"; --help still shows the rule in the option's type.
+TEST_F(Cli, SignRulesExitTwoStatingTheRuleAndTheValue) {
+  const std::string output = " -o " + Path("x.csv");
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"generate --sample-time 0" + output,
+       "--sample-time: must be a finite number > 0, while '0' was given"},
+      {"generate --noise -0.1" + output,
+       "--noise: must be a finite number >= 0, while '-0.1' was given"},
+      {"generate --noise nan" + output,
+       "--noise: must be a finite number >= 0, while 'nan' was given"},
+      {"generate --motion sinusoid --duration inf" + output,
+       "--duration: must be a finite number > 0, while 'inf' was given"},
+      {"identify absent.csv --threads -1",
+       "--threads: must be a finite number >= 0, while '-1' was given"},
+      {"identify absent.csv --loss-scale abc",
+       "--loss-scale: must be a finite number >= 0, while 'abc' was given"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult run = Frictune(c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments;
+    EXPECT_EQ(run.output.substr(0, run.output.find('\n')), c.message) << c.arguments;
+  }
+  EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
+  // The bounds themselves are allowed.
+  EXPECT_EQ(Frictune("generate --noise 0 --sample-time 1e-4 -o " + Path("zero_noise.csv")).exit_code, 0);
+  const CommandResult help = Frictune("generate --help");
+  EXPECT_NE(help.output.find("--noise FLOAT:NONNEGATIVE"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--sample-time FLOAT:POSITIVE"), std::string::npos) << help.output;
+}
+
 // The default of 4 islands is one the user never chose: the message says so and what to
 // change.
 TEST_F(Cli, APopulationTooSmallForItsIslandsSaysWhatToChange) {
