@@ -78,7 +78,7 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
       {"--set plant.payload=nan",
        "error: --set 'plant.payload=nan': plant.payload must be a finite number, while 'nan' was given\n"},
       {"--set plant.mass_of_moon=1",
-       "error: --set 'plant.mass_of_moon=1': --set: unknown key 'plant.mass_of_moon' (the keys are "
+       "error: --set 'plant.mass_of_moon=1': unknown key 'plant.mass_of_moon' (the keys are "
        "those of data/picking_manipulator.json)\n"},
       {"--set plant.payload", "error: --set 'plant.payload' must have the form KEY=VALUE\n"},
       {"--sample-time 0", "error: --sample-time '0': control.sample_time must be > 0, while 0 was given\n"},

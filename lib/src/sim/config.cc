@@ -80,9 +80,12 @@ nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& t
   return integer;
 }
 
+std::string UnknownKey(const std::string& key) {
+  return "unknown key '" + key + "' (the keys are those of data/picking_manipulator.json)";
+}
+
 [[noreturn]] void RejectUnknown(const std::string& source, const std::string& key) {
-  throw std::invalid_argument(source + ": unknown key '" + key +
-                              "' (the keys are those of data/picking_manipulator.json)");
+  throw std::invalid_argument(source + ": " + UnknownKey(key));
 }
 
 }  // namespace
@@ -205,12 +208,12 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
 void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string::npos) {
-    throw std::invalid_argument("--set '" + assignment + "' must have the form key=value");
+    throw std::invalid_argument("setting '" + assignment + "' must have the form key=value");
   }
   const std::string key = assignment.substr(0, equals);
   std::vector<ConfigField> fields = ConfigFields(*config);
   const ConfigField* field = FindField(fields, key);
-  if (!field) RejectUnknown("--set", key);
+  if (!field) throw std::invalid_argument(UnknownKey(key));  // the caller names the source
   Assign(*field, ParseOverrideValue(*field, assignment.substr(equals + 1)));
   if (key.rfind("friction.", 0) == 0) config->friction_resolved = false;
 }
