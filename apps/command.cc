@@ -49,15 +49,15 @@ void WriteResult(const std::string& kind, const std::string& input, nlohmann::js
 
 namespace {
 
-// A finite number that is above `minimum`, or equal to it when `inclusive`.
-CLI::Validator SignRule(double minimum, bool inclusive, const std::string& name) {
-  const std::string rule = std::string(inclusive ? ">= " : "> ") + Format("%g", minimum);
+// A finite number above zero, or equal to it when `inclusive`.
+CLI::Validator SignRule(bool inclusive, const std::string& name) {
   return CLI::Validator(
-      [minimum, inclusive, rule](std::string& text) -> std::string {
+      [inclusive](std::string& text) -> std::string {
         double value = 0.0;
         if (ParseNumber(text, &value) != NumberParse::kOk ||
-            !(inclusive ? value >= minimum : value > minimum)) {
-          return "must be a finite number " + rule + ", while '" + text + "' was given";
+            !(inclusive ? value >= 0.0 : value > 0.0)) {
+          return std::string("must be a finite number ") + (inclusive ? ">=" : ">") +
+                 " 0, while '" + text + "' was given";
         }
         return "";
       },
@@ -85,8 +85,8 @@ CLI::Validator DriveCheck(double Drive::*field) {
 
 }  // namespace
 
-CLI::Validator Positive() { return SignRule(0.0, false, "POSITIVE"); }
-CLI::Validator NonNegative() { return SignRule(0.0, true, "NONNEGATIVE"); }
+CLI::Validator Positive() { return SignRule(false, "POSITIVE"); }
+CLI::Validator NonNegative() { return SignRule(true, "NONNEGATIVE"); }
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {
   command.add_option("--gear-ratio", drive->gear_ratio,

@@ -46,9 +46,9 @@ void AddBatchCommand(CLI::App& app, Runner* runner);
 void AddMergeCommand(CLI::App& app, Runner* runner);
 
 // Sign rules for a number option, checked while parsing so that a bad value is a usage
-// error naming the option: "--noise: must be a number >= 0, while '-1' was given".
-// (CLI11's PositiveNumber and NonNegativeNumber print their range up to the largest
-// double, 300 digits, and let "nan" through.) --help shows them as POSITIVE and
+// error naming the option: "--noise: must be a finite number >= 0, while '-1' was
+// given". (CLI11's PositiveNumber and NonNegativeNumber print their range up to the
+// largest double, 300 digits, and let "nan" through.) --help shows them as POSITIVE and
 // NONNEGATIVE.
 CLI::Validator Positive();     // finite and > 0
 CLI::Validator NonNegative();  // finite and >= 0
