@@ -171,10 +171,10 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
   const std::vector<const CLI::Option*> diagnose_only = {
       AddModelOption(*command, &options->model),
       command->add_option("--folds", options->diagnose.folds, "diagnose: cross-validation folds")
-          ->check(CLI::Range(2, 50))
+          ->check(WholeNumber(2, 50))
           ->capture_default_str()};
   command->add_option("--jobs", options->jobs, "Joints analysed at once (0 = every core)")
-      ->check(NonNegative())
+      ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str()
       ->configurable(false);
   command->add_flag("--quiet", options->settings.quiet, "No progress on stderr")

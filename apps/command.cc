@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -49,15 +50,15 @@ void WriteResult(const std::string& kind, const std::string& input, nlohmann::js
 
 namespace {
 
-// A finite number above zero, or equal to it when `inclusive`.
-CLI::Validator SignRule(bool inclusive, const std::string& name) {
+// A finite number that `accept` takes, or the message "must be a finite number <rule>,
+// while '<text>' was given"; `name` is the rule in --help.
+CLI::Validator NumberRule(bool (*accept)(double), const std::string& rule,
+                          const std::string& name) {
   return CLI::Validator(
-      [inclusive](std::string& text) -> std::string {
+      [accept, rule](std::string& text) -> std::string {
         double value = 0.0;
-        if (ParseNumber(text, &value) != NumberParse::kOk ||
-            !(inclusive ? value >= 0.0 : value > 0.0)) {
-          return std::string("must be a finite number ") + (inclusive ? ">=" : ">") +
-                 " 0, while '" + text + "' was given";
+        if (ParseNumber(text, &value) != NumberParse::kOk || !accept(value)) {
+          return "must be a finite number " + rule + ", while '" + text + "' was given";
         }
         return "";
       },
@@ -85,8 +86,35 @@ CLI::Validator DriveCheck(double Drive::*field) {
 
 }  // namespace
 
-CLI::Validator Positive() { return SignRule(false, "POSITIVE"); }
-CLI::Validator NonNegative() { return SignRule(true, "NONNEGATIVE"); }
+CLI::Validator Positive() {
+  return NumberRule([](double value) { return value > 0.0; }, "> 0", "POSITIVE");
+}
+CLI::Validator NonNegative() {
+  return NumberRule([](double value) { return value >= 0.0; }, ">= 0", "NONNEGATIVE");
+}
+CLI::Validator Probability() {
+  return NumberRule([](double value) { return value >= 0.0 && value <= 1.0; }, "from 0 to 1",
+                    "in [0, 1]");
+}
+
+CLI::Validator WholeNumber(std::uint64_t min, std::uint64_t max) {
+  const bool open = max == kLargestInt || max == kLargestInt64 || max == kLargestUint64;
+  std::string name = "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (open && min <= 1) name = min == 0 ? (max == kLargestUint64 ? "" : "NONNEGATIVE") : "POSITIVE";
+  const std::string rule = "must be a whole number from " + std::to_string(min) + " to " +
+                           std::to_string(max) + ", while '";
+  return CLI::Validator(
+      [min, max, rule](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (error != std::errc() || stop != end || value < min || value > max) {
+          return rule + text + "' was given";
+        }
+        return "";
+      },
+      name);
+}
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {
   command.add_option("--gear-ratio", drive->gear_ratio,

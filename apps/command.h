@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,13 +47,25 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner);
 void AddBatchCommand(CLI::App& app, Runner* runner);
 void AddMergeCommand(CLI::App& app, Runner* runner);
 
-// Sign rules for a number option, checked while parsing so that a bad value is a usage
-// error naming the option: "--noise: must be a finite number >= 0, while '-1' was
-// given". (CLI11's PositiveNumber and NonNegativeNumber print their range up to the
-// largest double, 300 digits, and let "nan" through.) --help shows them as POSITIVE and
-// NONNEGATIVE.
+// Rules for a number option, checked while parsing so that a bad value is a usage error
+// naming the option: "--noise: must be a finite number >= 0, while '-1' was given".
+// (CLI11's PositiveNumber and NonNegativeNumber print their range up to the largest
+// double, 300 digits, and they and CLI::Range let "nan" through.) --help shows them as
+// POSITIVE, NONNEGATIVE and in [0, 1].
 CLI::Validator Positive();     // finite and > 0
 CLI::Validator NonNegative();  // finite and >= 0
+CLI::Validator Probability();  // in [0, 1]
+
+// The rule of an integer option, checked while parsing: "--population: must be a whole
+// number from 2 to 1000000, while '2.5' was given". Without it CLI11 wraps a negative
+// seed round to 2^64 - 3, saturates one beyond 2^64 and refuses 2.5 with "Could not
+// convert". Digits only: "1e5" and "+5" are refused with the same message. --help shows
+// the range, or POSITIVE and NONNEGATIVE when `max` is the type's largest value, and
+// nothing for 0 to the largest uint64 (a seed: UINT says it).
+CLI::Validator WholeNumber(std::uint64_t min, std::uint64_t max);
+inline constexpr std::uint64_t kLargestInt = std::numeric_limits<int>::max();
+inline constexpr std::uint64_t kLargestInt64 = std::numeric_limits<std::int64_t>::max();
+inline constexpr std::uint64_t kLargestUint64 = std::numeric_limits<std::uint64_t>::max();
 
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);

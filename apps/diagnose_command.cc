@@ -169,10 +169,11 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner) {
   command->add_flag("--auto", settings->automatic,
                     "Add the missing effect and diagnose again until nothing is missing");
   command->add_option("--folds", settings->options.folds, "Cross-validation folds")
-      ->check(CLI::Range(2, 50))
+      ->check(WholeNumber(2, 50))
       ->capture_default_str();
   command->add_option("--seed", settings->options.structure.seed,
                       "Seed of the position periodogram's permutation test")
+      ->check(WholeNumber(0, kLargestUint64))
       ->capture_default_str();
   AddDriveOptions(*command, &settings->drive);
   command->add_option("--json", settings->json_path, "Also write the diagnosis as JSON to FILE");

@@ -265,7 +265,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
   auto* samples = command
                       ->add_option("--samples-per-speed", options->settings.samples_per_speed,
                                    "sweep, segments: samples at each speed")
-                      ->check(Positive())
+                      ->check(WholeNumber(1, kLargestInt))
                       ->capture_default_str()
                       ->group(motion);
   command->add_option("--sample-time", options->settings.sample_time, "Time between samples [s]")
@@ -319,7 +319,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->add_option("--repeats", options->settings.repeats,
                    "Passes of the motion at each payload; with --temperature, every speed\n"
                    "is then seen at several temperatures")
-      ->check(Positive())
+      ->check(WholeNumber(1, kLargestInt))
       ->capture_default_str()
       ->group(motion);
   command
@@ -331,7 +331,9 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
   command->add_option("--noise", options->noise_sd, "Gaussian torque noise sd [N*m]")
       ->check(NonNegative())
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Noise seed")->capture_default_str();
+  command->add_option("--seed", options->seed, "Noise seed")
+      ->check(WholeNumber(0, kLargestUint64))
+      ->capture_default_str();
   command->add_option("--column", options->column,
                       "Write 'torque' [N*m] or motor 'current' [A] through the drive")
       ->check(CLI::IsMember({"torque", "current"}))

@@ -85,6 +85,7 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->default_str("frictune")
       ->group(ga);
   command.add_option("--seed", p.ga.seed, "Random seed (GA and stochastic NLopt algorithms)")
+      ->check(WholeNumber(0, kLargestUint64))
       ->capture_default_str();
   command.add_option("--add", settings->effects,
                      "Effects on top of the base model, EFFECT[:option=value][,EFFECT...],\n"
@@ -109,47 +110,47 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
                    "opposite sign convention (negative torque at positive speed)");
 
   command.add_option("--population", p.ga.population, "GA population size M (paper: 300)")
-      ->check(CLI::Range(2, 1000000))
+      ->check(WholeNumber(2, 1000000))
       ->capture_default_str()
       ->group(ga);
   command.add_option("--generations", p.ga.generations, "GA generations T (paper: 10000)")
-      ->check(CLI::Range(1, 100000000))
+      ->check(WholeNumber(1, 100000000))
       ->capture_default_str()
       ->group(ga);
   command.add_option("--islands", p.ga.islands,
                      "Subpopulations that breed apart and exchange their best (1 = one\n"
                      "panmictic population)")
-      ->check(CLI::Range(1, 1000))
+      ->check(WholeNumber(1, 1000))
       ->capture_default_str()
       ->group(ga);
   command.add_option("--migration", p.ga.migration_interval,
                      "Generations between migrations of the islands' best individuals")
-      ->check(CLI::Range(1, 100000000))
+      ->check(WholeNumber(1, 100000000))
       ->capture_default_str()
       ->group(ga);
   command.add_option("--crossover", p.ga.crossover_probability,
                      "Uniform crossover probability p_c (paper: 0.9)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Probability())
       ->capture_default_str()
       ->group(ga);
   command.add_option("--mutation-start", p.ga.mutation_start,
                      "Mutation probability p_m at the first generation (paper: 0.1)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Probability())
       ->capture_default_str()
       ->group(ga);
   command.add_option("--mutation-end", p.ga.mutation_end,
                      "Mutation probability p_m at the last generation (paper: 0.001)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Probability())
       ->capture_default_str()
       ->group(ga);
   command.add_option("--stall", p.ga.stall_generations,
                      "Stop when J_e has not improved in this many generations (0 = off)")
-      ->check(NonNegative())
+      ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str()
       ->group(ga);
   command.add_option("--threads", p.ga.threads,
                      "Threads, one island each at most (0 = all cores); never changes the result")
-      ->check(NonNegative())
+      ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str()
       ->group(ga);
 
@@ -176,7 +177,7 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--max-iterations", p.ceres.max_iterations, "Ceres iteration limit")
-      ->check(Positive())
+      ->check(WholeNumber(1, kLargestInt))
       ->capture_default_str()
       ->group(ceres);
   command.add_option("--function-tolerance", p.ceres.function_tolerance,
@@ -201,7 +202,7 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
       ->capture_default_str()
       ->group(nlopt);
   command.add_option("--max-evaluations", p.nlopt.max_evaluations, "NLopt evaluation budget")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{2000000000}))
+      ->check(WholeNumber(1, 2000000000))
       ->capture_default_str()
       ->group(nlopt);
   command.add_option("--xtol", p.nlopt.relative_x_tolerance, "NLopt relative x tolerance")

@@ -69,6 +69,7 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
   command
       ->add_option("--list", options->list,
                    "Flagged and failed joints listed on the terminal, each (0 = all)")
+      ->check(WholeNumber(0, kLargestUint64))
       ->capture_default_str();
   command->callback([options, runner] { *runner = [options] { return RunMerge(*options); }; });
 }

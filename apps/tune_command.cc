@@ -265,11 +265,16 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
                       "ga | nlopt:ALG[:LOCAL] | ga+nlopt:ALG[:LOCAL] (NLopt names)")
       ->capture_default_str();
   command->add_option("--budget", options->tuner.budget, "Objective evaluations")
+      ->check(WholeNumber(0, kLargestInt64))
       ->capture_default_str();
   command->add_option("--population", options->tuner.population, "GA population")
+      ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str();
-  command->add_option("--seed", options->tuner.seed, "Seed of the search")->capture_default_str();
+  command->add_option("--seed", options->tuner.seed, "Seed of the search")
+      ->check(WholeNumber(0, kLargestUint64))
+      ->capture_default_str();
   command->add_option("--threads", options->tuner.threads, "Worker threads, 0 = all cores")
+      ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str();
   command->add_option("--combine", options->combine, "worst | mean over the scenarios")
       ->check(CLI::IsMember({"worst", "mean"}));

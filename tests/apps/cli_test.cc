@@ -176,13 +176,22 @@ TEST_F(Cli, BadDriveAndSpeedValuesExitTwoNamingTheOption) {
   EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
 }
 
+// A command line refused while parsing: exit 2, and `message` as the first line.
+struct UsageError {
+  std::string arguments, message;
+};
+
+void ExpectUsageError(const UsageError& error) {
+  const CommandResult run = Frictune(error.arguments);
+  EXPECT_EQ(run.exit_code, 2) << error.arguments;
+  EXPECT_EQ(run.output.substr(0, run.output.find('\n')), error.message) << error.arguments;
+}
+
 // A number option with a sign rule states the rule and the value given, and takes no
 // "nan" or "inf"; --help still shows the rule in the option's type.
 TEST_F(Cli, SignRulesExitTwoStatingTheRuleAndTheValue) {
   const std::string output = " -o " + Path("x.csv");
-  const struct {
-    std::string arguments, message;
-  } cases[] = {
+  const UsageError cases[] = {
       {"generate --sample-time 0" + output,
        "--sample-time: must be a finite number > 0, while '0' was given"},
       {"generate --noise -0.1" + output,
@@ -191,22 +200,61 @@ TEST_F(Cli, SignRulesExitTwoStatingTheRuleAndTheValue) {
        "--noise: must be a finite number >= 0, while 'nan' was given"},
       {"generate --motion sinusoid --duration inf" + output,
        "--duration: must be a finite number > 0, while 'inf' was given"},
-      {"identify absent.csv --threads -1",
-       "--threads: must be a finite number >= 0, while '-1' was given"},
+      {"identify absent.csv --xtol -1",
+       "--xtol: must be a finite number >= 0, while '-1' was given"},
+      {"identify absent.csv --crossover nan",
+       "--crossover: must be a finite number from 0 to 1, while 'nan' was given"},
+      {"identify absent.csv --mutation-end 1.5",
+       "--mutation-end: must be a finite number from 0 to 1, while '1.5' was given"},
       {"identify absent.csv --loss-scale abc",
        "--loss-scale: must be a finite number >= 0, while 'abc' was given"},
   };
-  for (const auto& c : cases) {
-    const CommandResult run = Frictune(c.arguments);
-    EXPECT_EQ(run.exit_code, 2) << c.arguments;
-    EXPECT_EQ(run.output.substr(0, run.output.find('\n')), c.message) << c.arguments;
-  }
+  for (const UsageError& c : cases) ExpectUsageError(c);
   EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
   // The bounds themselves are allowed.
   EXPECT_EQ(Frictune("generate --noise 0 --sample-time 1e-4 -o " + Path("zero_noise.csv")).exit_code, 0);
   const CommandResult help = Frictune("generate --help");
   EXPECT_NE(help.output.find("--noise FLOAT:NONNEGATIVE"), std::string::npos) << help.output;
   EXPECT_NE(help.output.find("--sample-time FLOAT:POSITIVE"), std::string::npos) << help.output;
+}
+
+// An integer option states its range and the value given, where CLI11 alone would wrap a
+// negative seed round to 2^64 - 3, saturate one beyond 2^64, call 2.5 "not in range 2 to
+// 1000000" or say only "Could not convert".
+TEST_F(Cli, WholeNumberRulesExitTwoStatingTheRangeAndTheValue) {
+  const std::string sweep = "identify " + testing::Table2SweepPath();
+  const UsageError cases[] = {
+      {sweep + " --seed -3",
+       "--seed: must be a whole number from 0 to 18446744073709551615, while '-3' was given"},
+      {sweep + " --seed 18446744073709551616",
+       "--seed: must be a whole number from 0 to 18446744073709551615, while "
+       "'18446744073709551616' was given"},
+      {sweep + " --population 2.5",
+       "--population: must be a whole number from 2 to 1000000, while '2.5' was given"},
+      {sweep + " --generations 1e3",
+       "--generations: must be a whole number from 1 to 100000000, while '1e3' was given"},
+      {sweep + " --threads 2147483648",
+       "--threads: must be a whole number from 0 to 2147483647, while '2147483648' was given"},
+      {"diagnose " + testing::Table2SweepPath() + " --folds 1",
+       "--folds: must be a whole number from 2 to 50, while '1' was given"},
+      {"generate --repeats 0 -o " + Path("x.csv"),
+       "--repeats: must be a whole number from 1 to 2147483647, while '0' was given"},
+      {"tune --controller pid --budget 2.5",
+       "--budget: must be a whole number from 0 to 9223372036854775807, while '2.5' was given"},
+      {"merge " + Path("absent") + " --list -1",
+       "--list: must be a whole number from 0 to 18446744073709551615, while '-1' was given"},
+  };
+  for (const UsageError& c : cases) ExpectUsageError(c);
+  EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
+  // The ends of a range are taken, the largest seed included, and the seed is the one given.
+  const CommandResult largest =
+      Frictune(sweep + " --seed 18446744073709551615 --population 2 --islands 1 --generations 1");
+  EXPECT_EQ(largest.exit_code, 0) << largest.output;
+  EXPECT_NE(largest.output.find("seed 18446744073709551615)"), std::string::npos) << largest.output;
+  const CommandResult help = Frictune("identify --help");
+  EXPECT_NE(help.output.find("--population INT:in [2, 1000000]"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--threads INT:NONNEGATIVE"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--seed UINT=1 "), std::string::npos) << help.output;
 }
 
 // The default of 4 islands is one the user never chose: the message says so and what to
