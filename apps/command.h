@@ -57,8 +57,8 @@ CLI::Validator NonNegative();  // finite and >= 0
 CLI::Validator Probability();  // in [0, 1]
 
 // The rule of an integer option, checked while parsing: "--population: must be a whole
-// number from 2 to 1000000, while '2.5' was given". Without it CLI11 wraps a negative
-// seed round to 2^64 - 3, saturates one beyond 2^64 and refuses 2.5 with "Could not
+// number from 2 to 1000000, while '2.5' was given". Without it CLI11 wraps a seed of -3
+// round to 2^64 - 3, saturates one beyond 2^64 and refuses 2.5 with "Could not
 // convert". Digits only: "1e5" and "+5" are refused with the same message. --help shows
 // the range, or POSITIVE and NONNEGATIVE when `max` is the type's largest value, and
 // nothing for 0 to the largest uint64 (a seed: UINT says it).

@@ -219,7 +219,7 @@ TEST_F(Cli, SignRulesExitTwoStatingTheRuleAndTheValue) {
 }
 
 // An integer option states its range and the value given, where CLI11 alone would wrap a
-// negative seed round to 2^64 - 3, saturate one beyond 2^64, call 2.5 "not in range 2 to
+// seed of -3 round to 2^64 - 3, saturate one beyond 2^64, call 2.5 "not in range 2 to
 // 1000000" or say only "Could not convert".
 TEST_F(Cli, WholeNumberRulesExitTwoStatingTheRangeAndTheValue) {
   const std::string sweep = "identify " + testing::Table2SweepPath();
