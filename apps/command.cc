@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -105,13 +104,7 @@ CLI::Validator WholeNumber(std::uint64_t min, std::uint64_t max) {
                            std::to_string(max) + ", while '";
   return CLI::Validator(
       [min, max, rule](std::string& text) -> std::string {
-        std::uint64_t value = 0;
-        const char* end = text.data() + text.size();
-        const auto [stop, error] = std::from_chars(text.data(), end, value);
-        if (error != std::errc() || stop != end || value < min || value > max) {
-          return rule + text + "' was given";
-        }
-        return "";
+        return ParseWholeNumber(text, min, max) ? "" : rule + text + "' was given";
       },
       name);
 }

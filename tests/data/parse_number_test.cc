@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace frictune {
 namespace {
 
@@ -24,6 +26,21 @@ TEST(ParseNumber, SaysWhatIsWrongAndLeavesTheValueAlone) {
   EXPECT_EQ(ParseNumber("nan", &value), NumberParse::kNotFinite);
   EXPECT_EQ(ParseNumber("-inf", &value), NumberParse::kNotFinite);
   EXPECT_DOUBLE_EQ(value, 42.0);
+}
+
+// Against the range given and against what std::uint64_t holds: the ends are taken, one
+// past either end is not, and anything but plain digits is not a whole number.
+TEST(ParseWholeNumber, TakesDigitsWithinTheRangeOnly) {
+  EXPECT_EQ(ParseWholeNumber("2", 2, 50), 2u);
+  EXPECT_EQ(ParseWholeNumber("50", 2, 50), 50u);
+  EXPECT_EQ(ParseWholeNumber("1", 2, 50), std::nullopt);
+  EXPECT_EQ(ParseWholeNumber("51", 2, 50), std::nullopt);
+  const std::uint64_t largest = std::numeric_limits<std::uint64_t>::max();
+  EXPECT_EQ(ParseWholeNumber("18446744073709551615", 0, largest), largest);
+  EXPECT_EQ(ParseWholeNumber("18446744073709551616", 0, largest), std::nullopt);
+  for (const char* text : {"", "-1", "+1", "1.0", "1e3", " 1", "1 ", "0x10", "abc"}) {
+    EXPECT_EQ(ParseWholeNumber(text, 0, largest), std::nullopt) << "'" << text << "'";
+  }
 }
 
 }  // namespace

@@ -22,6 +22,17 @@ NumberParse ParseNumber(std::string_view text, double* value) {
   return NumberParse::kOk;
 }
 
+std::optional<std::uint64_t> ParseWholeNumber(std::string_view text, std::uint64_t minimum,
+                                              std::uint64_t maximum) {
+  const char* end = text.data() + text.size();
+  std::uint64_t value = 0;
+  const auto [rest, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || rest != end || value < minimum || value > maximum) {
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::vector<std::string> SplitText(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::stringstream stream(text);

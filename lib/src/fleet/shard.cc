@@ -1,22 +1,11 @@
 #include "frictune/fleet/shard.h"
 
-#include <cstdlib>
 #include <stdexcept>
+
+#include "frictune/data/parse_number.h"
 
 namespace frictune {
 namespace {
-
-// A whole number of `text` in [minimum, maximum], or nullopt.
-std::optional<long long> ParseWhole(const std::string& text, long long minimum, long long maximum) {
-  if (text.empty() || text.size() > 18) return std::nullopt;
-  long long value = 0;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return std::nullopt;
-    value = value * 10 + (c - '0');
-  }
-  if (value < minimum || value > maximum) return std::nullopt;
-  return value;
-}
 
 long long SlurmNumber(const EnvironmentReader& getenv, const std::string& name) {
   const std::optional<std::string> text = getenv(name);
@@ -25,9 +14,9 @@ long long SlurmNumber(const EnvironmentReader& getenv, const std::string& name) 
                                 " is not set: --shard auto runs inside a Slurm job array "
                                 "(sbatch --array=0-N); elsewhere give --shard I/N");
   }
-  const std::optional<long long> value = ParseWhole(*text, 0, 1000000000);
+  const std::optional<std::uint64_t> value = ParseWholeNumber(*text, 0, 1000000000);
   if (!value) throw std::invalid_argument(name + " is '" + *text + "', not a task number");
-  return *value;
+  return static_cast<long long>(*value);
 }
 
 }  // namespace
@@ -38,8 +27,8 @@ Shard ParseShard(const std::string& text) {
   const auto slash = text.find('/');
   const std::string form = " (expected I/N with 0 <= I < N, e.g. 0/4)";
   if (slash == std::string::npos) throw std::invalid_argument("shard '" + text + "'" + form);
-  const auto count = ParseWhole(text.substr(slash + 1), 1, 1000000);
-  const auto index = ParseWhole(text.substr(0, slash), 0, 1000000);
+  const auto count = ParseWholeNumber(text.substr(slash + 1), 1, 1000000);
+  const auto index = ParseWholeNumber(text.substr(0, slash), 0, 1000000);
   if (!count || !index || *index >= *count) {
     throw std::invalid_argument("shard '" + text + "'" + form);
   }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +19,11 @@ enum class NumberParse {
 // Parses the whole of `text` as a decimal double, allowing a leading '+'. The value is
 // written only on kOk. Locale-independent (std::from_chars).
 NumberParse ParseNumber(std::string_view text, double* value);
+
+// The whole of `text` as a whole number in [minimum, maximum], or nullopt: decimal digits
+// only (no sign, point, exponent or space), for counts, indices and seeds.
+std::optional<std::uint64_t> ParseWholeNumber(std::string_view text, std::uint64_t minimum,
+                                              std::uint64_t maximum);
 
 // The items of a list such as "a,b,,c" split at `separator`, empty ones kept (a trailing
 // separator adds none), for parsers of command-line lists.
