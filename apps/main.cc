@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command.h"
+#include "parse_failure.h"
 #include "frictune/report/run_info.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
       "frictune: identify, diagnose and compensate friction in electromechanical joints.\n"
       "Run 'frictune COMMAND --help' for the options of one command."};
   app.require_subcommand(1);
+  app.failure_message(frictune::cli::ParseFailureMessage);
   app.set_version_flag("--version", std::string("frictune ") + frictune::FrictuneVersion());
 
   frictune::cli::Runner runner;

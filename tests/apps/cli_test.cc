@@ -176,7 +176,7 @@ TEST_F(Cli, BadDriveAndSpeedValuesExitTwoNamingTheOption) {
   EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
 }
 
-// A command line refused while parsing: exit 2, and `message` as the first line.
+// A command line refused while parsing: exit 2, and "error: " `message` as the first line.
 struct UsageError {
   std::string arguments, message;
 };
@@ -184,7 +184,8 @@ struct UsageError {
 void ExpectUsageError(const UsageError& error) {
   const CommandResult run = Frictune(error.arguments);
   EXPECT_EQ(run.exit_code, 2) << error.arguments;
-  EXPECT_EQ(run.output.substr(0, run.output.find('\n')), error.message) << error.arguments;
+  EXPECT_EQ(run.output.substr(0, run.output.find('\n')), "error: " + error.message)
+      << error.arguments;
 }
 
 // A number option with a sign rule states the rule and the value given, and takes no
@@ -255,6 +256,55 @@ TEST_F(Cli, WholeNumberRulesExitTwoStatingTheRangeAndTheValue) {
   EXPECT_NE(help.output.find("--population INT:in [2, 1000000]"), std::string::npos) << help.output;
   EXPECT_NE(help.output.find("--threads INT:NONNEGATIVE"), std::string::npos) << help.output;
   EXPECT_NE(help.output.find("--seed UINT=1 "), std::string::npos) << help.output;
+}
+
+// A misspelt option or command is named with the nearest ones, where CLI11 alone says
+// "The following arguments were not expected: ga --methd" (in reverse order) or, for a
+// misspelt command, "A subcommand is required"; an effects option of another command
+// names this command's own. The second line says which --help to run.
+TEST_F(Cli, UnknownOptionsAndCommandsAreNamedWithTheNearestOnes) {
+  const std::string sweep = " " + testing::Table2SweepPath();
+  const std::string output = " -o " + Path("x.csv");
+  const UsageError cases[] = {
+      {"identify" + sweep + " --methd ga",
+       "frictune identify has no option --methd; did you mean --method?"},
+      {"identify" + sweep + " --jsn=fit.json",
+       "frictune identify has no option --jsn; did you mean --json?"},
+      {"identify" + sweep + " --flip",
+       "frictune identify has no option --flip; did you mean --flip-sign?"},
+      {"compare" + sweep + " --method ga",
+       "frictune compare has no option --method; did you mean --methods?"},
+      {"diagnose" + sweep + " --add load-dependent",
+       "frictune diagnose has no option --add; it takes effects with --model"},
+      {"identify" + sweep + " --model +quadratic-viscous",
+       "frictune identify has no option --model; it takes effects with --add"},
+      {"generate --add quadratic-viscous" + output,
+       "frictune generate has no option --add; it takes effects with --effect"},
+      {"simulate --folds 3",
+       "frictune simulate has no option --folds (--folds is an option of batch and diagnose)"},
+      {"identify" + sweep + " --version",
+       "frictune identify has no option --version (--version goes before the command: "
+       "frictune --version)"},
+      {"identify" + sweep + " -z", "frictune identify has no option -z"},
+      {"identify" + sweep + " second.csv",
+       "unexpected argument 'second.csv': frictune identify takes DATA.csv and options"},
+      {"tune anftsm", "unexpected argument 'anftsm': frictune tune takes options only"},
+      {"identfy" + sweep, "'identfy' is not a frictune command; did you mean identify?"},
+      {"frob", "'frob' is not a frictune command; the commands are identify, compare, generate, "
+               "simulate, batch, merge, diagnose, effects, tune and report"},
+      {"", "no command given; the commands are identify, compare, generate, simulate, batch, "
+           "merge, diagnose, effects, tune and report"},
+  };
+  for (const UsageError& c : cases) ExpectUsageError(c);
+  EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
+  const CommandResult option = Frictune("diagnose" + sweep + " --folds 1");
+  EXPECT_EQ(option.output,
+            "error: --folds: must be a whole number from 2 to 50, while '1' was given\n"
+            "Run 'frictune diagnose --help' for its options.\n");
+  const CommandResult command = Frictune("dignose" + sweep);
+  EXPECT_EQ(command.output,
+            "error: 'dignose' is not a frictune command; did you mean diagnose?\n"
+            "Run 'frictune --help' for the commands.\n");
 }
 
 // The default of 4 islands is one the user never chose: the message says so and what to

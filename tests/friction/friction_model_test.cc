@@ -118,7 +118,7 @@ TEST(FrictionModelTest, BaseModelBlocksAreTheBranchesCosts) {
   EXPECT_NEAR(objective.BlockCost(1, p.data()), negative, 1e-12 * negative);
 }
 
-// The base model's Torque is eq. (25) with the sign convention of DESIGN.md, written out
+// The base model's Torque is eq. (25) with the sign convention of docs/ARCHITECTURE.md, written out
 // here from the paper, not from the library: T = sgn(v) [Fc + (Fs - Fc) e^{-(v/vs)^2}] +
 // sigma v, each branch with its own four parameters of eq. (27).
 TEST(FrictionModelTest, BaseTorqueIsEquation25) {
