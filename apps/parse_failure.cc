@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <regex>
 #include <vector>
 
 namespace frictune::cli {
@@ -114,6 +115,22 @@ std::string UnexpectedArgument(const CLI::App& command, const std::string& path,
          (positionals.empty() ? "options only" : List(positionals, "and") + " and options");
 }
 
+// CLI11's count of an option's values in words: "--method: 1 required TEXT missing"
+// becomes "--method needs a value (TEXT)", "--json: At Most 1 required but received 2"
+// "--json takes one value, while 2 were given". Other messages are kept as they are.
+std::string ValueCount(const std::string& message) {
+  static const std::regex missing("(-[^:]+): 1 required (.+) missing");
+  static const std::regex too_many("(-[^:]+): At Most 1 required but received ([0-9]+)");
+  std::smatch match;
+  if (std::regex_match(message, match, missing)) {
+    return match.str(1) + " needs a value (" + match.str(2) + ")";
+  }
+  if (std::regex_match(message, match, too_many)) {
+    return match.str(1) + " takes one value, while " + match.str(2) + " were given";
+  }
+  return message;
+}
+
 }  // namespace
 
 std::string ParseFailureMessage(const CLI::App* app, const CLI::Error& error) {
@@ -128,7 +145,9 @@ std::string ParseFailureMessage(const CLI::App* app, const CLI::Error& error) {
   const std::vector<std::string> extras = app->remaining(true);
   const bool extra = dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr ||
                      (command == app && dynamic_cast<const CLI::RequiredError*>(&error));
-  std::string message = error.what();
+  std::string message = dynamic_cast<const CLI::ArgumentMismatch*>(&error)
+                            ? ValueCount(error.what())
+                            : std::string(error.what());
   if (extra && !extras.empty() && extras.front().rfind('-', 0) == 0) {
     const std::string& first = extras.front();
     message = UnknownOption(*app, *command, path, first.substr(0, first.find('=')));

@@ -12,7 +12,8 @@ namespace frictune::cli {
 // option --methd; did you mean --method?", "error: 'identfy' is not a frictune command;
 // did you mean identify?"); an option of another command says whose it is, and an
 // effects option of another command names this command's own (diagnose takes --model,
-// identify --add, generate --effect). `app` is the top-level command.
+// identify --add, generate --effect). A missing or repeated value is said in words
+// ("--method needs a value (TEXT)"). `app` is the top-level command.
 std::string ParseFailureMessage(const CLI::App* app, const CLI::Error& error);
 
 }  // namespace frictune::cli

@@ -307,6 +307,19 @@ TEST_F(Cli, UnknownOptionsAndCommandsAreNamedWithTheNearestOnes) {
             "Run 'frictune --help' for the commands.\n");
 }
 
+// An option given without its value, or a single-valued one given twice, says so in
+// words, where CLI11 says "--method: 1 required TEXT missing" and "--json: At Most 1
+// required but received 2".
+TEST_F(Cli, AMissingOrRepeatedValueIsSaidInWords) {
+  const std::string sweep = "identify " + testing::Table2SweepPath();
+  const UsageError cases[] = {
+      {sweep + " --method", "--method needs a value (TEXT)"},
+      {"diagnose " + testing::Table2SweepPath() + " --folds", "--folds needs a value (INT:in [2, 50])"},
+      {sweep + " --json a.json --json b.json", "--json takes one value, while 2 were given"},
+  };
+  for (const UsageError& c : cases) ExpectUsageError(c);
+}
+
 // The default of 4 islands is one the user never chose: the message says so and what to
 // change.
 TEST_F(Cli, APopulationTooSmallForItsIslandsSaysWhatToChange) {
