@@ -1,9 +1,10 @@
 #include "parse_failure.h"
 
 #include <algorithm>
-#include <numeric>
 #include <regex>
 #include <vector>
+
+#include "frictune/data/nearest_names.h"
 
 namespace frictune::cli {
 namespace {
@@ -12,63 +13,21 @@ namespace {
 // --add, diagnose and batch --model, generate --effect).
 constexpr const char* kEffectOptions[] = {"--add", "--model", "--effect"};
 
-// Levenshtein distance: the fewest insertions, deletions and substitutions of one
-// character that turn `a` into `b`.
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  std::iota(row.begin(), row.end(), std::size_t{0});
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({above + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// The long option names (--name) or command names that `typed` may be a slip for: those
-// it begins (of three letters or more), else the nearest within one edit for a name of up
-// to four letters, two for a longer one. A one-letter option (-z) gets none.
-std::vector<std::string> Nearest(const std::string& typed, const std::vector<std::string>& names) {
-  const std::size_t dashes = std::min(typed.find_first_not_of('-'), typed.size());
-  const std::size_t letters = typed.size() - dashes;
-  std::vector<std::string> nearest;
-  if (dashes == 1) return nearest;
-  for (const std::string& name : names) {
-    if (letters >= 3 && name.size() > typed.size() && name.rfind(typed, 0) == 0) {
-      nearest.push_back(name);
-    }
-  }
-  if (!nearest.empty()) return nearest;
-  std::size_t best = letters <= 4 ? 1 : 2;
-  for (const std::string& name : names) {
-    const std::size_t distance = EditDistance(typed, name);
-    if (distance > best) continue;
-    if (distance < best) nearest.clear();
-    best = distance;
-    nearest.push_back(name);
-  }
-  return nearest;
-}
-
-// "a", "a or b", "a, b or c" (`last` "and" for "a, b and c").
-std::string List(const std::vector<std::string>& names, const char* last = "or") {
+// "a", "a and b", "a, b and c".
+std::string AndList(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) text += i + 1 == names.size() ? std::string(" ") + last + " " : ", ";
+    if (i > 0) text += i + 1 == names.size() ? " and " : ", ";
     text += names[i];
   }
   return text;
 }
 
-// The long options of `command` as typed, --name.
+// The long options of `command` without their dashes.
 std::vector<std::string> LongOptions(const CLI::App& command) {
   std::vector<std::string> names;
   for (const CLI::Option* option : command.get_options()) {
-    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+    for (const std::string& name : option->get_lnames()) names.push_back(name);
   }
   return names;
 }
@@ -86,8 +45,11 @@ std::vector<const CLI::App*> Commands(const CLI::App& top) {
 std::string UnknownOption(const CLI::App& top, const CLI::App& command, const std::string& path,
                           const std::string& typed) {
   std::string message = path + " has no option " + typed;
-  const std::vector<std::string> nearest = Nearest(typed, LongOptions(command));
-  if (!nearest.empty()) return message + "; did you mean " + List(nearest) + "?";
+  // A long option may be a slip for another; a one-letter one (-z) is not compared.
+  if (typed.rfind("--", 0) == 0) {
+    const std::string suggestion = DidYouMean(typed.substr(2), LongOptions(command), "--");
+    if (!suggestion.empty()) return message + "; " + suggestion;
+  }
   const bool effects = std::find(std::begin(kEffectOptions), std::end(kEffectOptions), typed) !=
                        std::end(kEffectOptions);
   for (const char* own : kEffectOptions) {
@@ -100,7 +62,7 @@ std::string UnknownOption(const CLI::App& top, const CLI::App& command, const st
   for (const CLI::App* other : Commands(top)) {
     if (other != &command && HasOption(*other, typed)) owners.push_back(other->get_name());
   }
-  if (!owners.empty()) message += " (" + typed + " is an option of " + List(owners, "and") + ")";
+  if (!owners.empty()) message += " (" + typed + " is an option of " + AndList(owners) + ")";
   return message;
 }
 
@@ -112,7 +74,7 @@ std::string UnexpectedArgument(const CLI::App& command, const std::string& path,
     if (!option->nonpositional()) positionals.push_back(option->get_name());
   }
   return "unexpected argument '" + typed + "': " + path + " takes " +
-         (positionals.empty() ? "options only" : List(positionals, "and") + " and options");
+         (positionals.empty() ? "options only" : AndList(positionals) + " and options");
 }
 
 // CLI11's count of an option's values in words: "--method: 1 required TEXT missing"
@@ -157,12 +119,11 @@ std::string ParseFailureMessage(const CLI::App* app, const CLI::Error& error) {
     std::vector<std::string> names;
     for (const CLI::App* other : Commands(*app)) names.push_back(other->get_name());
     if (extras.empty()) {
-      message = "no command given; the commands are " + List(names, "and");
+      message = "no command given; the commands are " + AndList(names);
     } else {
-      const std::vector<std::string> nearest = Nearest(extras.front(), names);
+      const std::string suggestion = DidYouMean(extras.front(), names);
       message = "'" + extras.front() + "' is not a frictune command; " +
-                (nearest.empty() ? "the commands are " + List(names, "and")
-                                 : "did you mean " + List(nearest) + "?");
+                (suggestion.empty() ? "the commands are " + AndList(names) : suggestion);
     }
   }
   const std::string help =

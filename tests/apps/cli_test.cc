@@ -153,6 +153,11 @@ TEST_F(Cli, BadBoundExitsTwoNamingOptionAndValue) {
   EXPECT_EQ(name.exit_code, 2);
   EXPECT_NE(name.output.find("unknown parameter 'vs' (this model has Fc_pos,"), std::string::npos)
       << name.output;
+  const CommandResult slip = Frictune("identify " + testing::Table2SweepPath() + " --bound sigma=0:1");
+  EXPECT_NE(slip.output.find("unknown parameter 'sigma' (did you mean sigma_pos or sigma_neg? this "
+                             "model has Fc_pos,"),
+            std::string::npos)
+      << slip.output;
 }
 
 // Values checked by the library's own rules are still found while parsing: exit 2 naming

@@ -256,6 +256,13 @@ TEST(CsvReader, RejectsMissingRequiredColumns) {
   EXPECT_EQ(ErrorOf("speed,temperature\n1,2\n"),
             "run3.csv:1: missing required column: one of 'torque' or 'current' (the header "
             "has: speed, temperature)");
+  // A column that looks like a slip for the one missing is pointed out.
+  EXPECT_EQ(ErrorOf("sped,torque\n1,2\n"),
+            "run3.csv:1: missing required column 'speed' (the header has: sped, torque; 'sped' "
+            "may be 'speed' misspelt)");
+  EXPECT_EQ(ErrorOf("speed,curent\n1,2\n"),
+            "run3.csv:1: missing required column: one of 'torque' or 'current' (the header "
+            "has: speed, curent; 'curent' may be 'current' misspelt)");
 }
 
 TEST(CsvReader, RejectsADuplicateColumn) {

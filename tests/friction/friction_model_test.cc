@@ -293,6 +293,27 @@ TEST(FrictionModelTest, TheSpecificationReadsBackAsTheSameEffect) {
   EXPECT_EQ(EffectSpecification(ParseEffect("position-ripple:harmonics=2")), "position-ripple");
 }
 
+// An unknown effect is refused with the list, and a slip of a name with the one it may be.
+TEST(FrictionModelTest, AnUnknownEffectIsNamedWithTheNearestOne) {
+  const auto message = [](const std::string& specification) {
+    try {
+      ParseEffect(specification);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(message("quadratic-viscus").rfind(
+                "unknown effect 'quadratic-viscus' (did you mean quadratic-viscous? the effects: "
+                "stribeck-exponent, ",
+                0),
+            0u)
+      << message("quadratic-viscus");
+  EXPECT_EQ(message("ripple").rfind("unknown effect 'ripple' (the effects: stribeck-exponent, ", 0),
+            0u)
+      << message("ripple");
+}
+
 TEST(FrictionModelTest, AReferenceAtOrBelowAbsoluteZeroIsRefused) {
   EXPECT_THROW(ParseEffect("temperature:reference=-300"), std::invalid_argument);
   EXPECT_THROW(ParseEffect("temperature:reference=-273.15"), std::invalid_argument);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "frictune/identify/model_data.h"
 #include "test_problems.h"
 
 namespace frictune {
@@ -98,6 +99,23 @@ TEST_F(Table2Pipeline, AnEffectWhoseColumnIsMissingIsADataErrorNamingBoth) {
     EXPECT_NE(std::string(error.what()).find("position-ripple needs the 'position' column"),
               std::string::npos)
         << error.what();
+  }
+}
+
+// A column that looks like a slip for the one an effect needs is pointed out.
+TEST(EffectColumns, AMisspeltColumnIsPointedOut) {
+  Measurements data;
+  data.source = "log.csv";
+  data.speed = {-2.0, -1.0, 1.0, 2.0};
+  data.torque = {-1.0, -0.5, 0.5, 1.0};
+  data.signals["temprature"] = {25.0, 25.0, 25.0, 25.0};
+  try {
+    CheckModelInputs(data, FrictionModel(ParseEffectList("temperature")));
+    FAIL() << "no exception";
+  } catch (const DataError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "log.csv: effect temperature needs the 'temperature' column, which the data lack "
+              "(columns: speed, torque, temprature; 'temprature' may be 'temperature' misspelt)");
   }
 }
 

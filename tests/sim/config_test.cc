@@ -95,6 +95,15 @@ TEST(Config, OverridesAndFilesRejectUnknownKeysAndWrongTypes) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("my.json: unknown key 'plant.mass_of_moon'"), std::string::npos);
   }
+  // A slip of a key is named with the key it may be.
+  try {
+    ApplyConfigOverride("plant.payloda=1", &config);
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "unknown key 'plant.payloda' (did you mean plant.payload? the keys are those of "
+              "data/picking_manipulator.json)");
+  }
   const nlohmann::json wrong = {{"control", {{"substeps", {{"value", 2.5}}}}}};
   EXPECT_THROW(ApplyConfigJson(wrong, "my.json", &config), std::invalid_argument);
 }

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "frictune/data/nearest_names.h"
 #include "frictune/data/parse_number.h"
 
 namespace frictune {
@@ -300,14 +301,20 @@ Measurements ParseMeasurementsCsv(const std::string& text, const std::string& so
   const int speed_column = find_column("speed");
   const int torque_column = find_column("torque");
   const int current_column = find_column("current");
+  // "; 'sped' may be 'speed' misspelt" when a column of the header looks like one wanted.
+  auto misspelt = [&header](const std::vector<std::string>& wanted) {
+    const std::string note = MisspeltColumn(wanted, header);
+    return note.empty() ? note : "; " + note;
+  };
   if (speed_column < 0) {
     Fail(source, header_line, 0,
-         "missing required column 'speed' (the header has: " + ListNames(header) + ")");
+         "missing required column 'speed' (the header has: " + ListNames(header) +
+             misspelt({"speed"}) + ")");
   }
   if (torque_column < 0 && current_column < 0) {
     Fail(source, header_line, 0,
          "missing required column: one of 'torque' or 'current' (the header has: " +
-             ListNames(header) + ")");
+             ListNames(header) + misspelt({"torque", "current"}) + ")");
   }
   if (row_lines.empty()) Fail(source, header_line, 0, "header but no data rows");
   if (torque_column >= 0 && current_column >= 0 && warnings) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "frictune/data/nearest_names.h"
 #include "frictune/data/parse_number.h"
 #include "frictune/friction/effects/inertia.h"
 #include "frictune/friction/effects/load_dependent.h"
@@ -84,7 +85,12 @@ Effect ParseEffect(const std::string& specification) {
     }
   }
   if (!found) {
-    throw std::invalid_argument("unknown effect '" + name + "' (the effects: " + LibraryNames() +
+    std::vector<std::string> names;
+    for (const auto& info : EffectLibrary()) names.push_back(info.name);
+    const std::string suggestion = DidYouMean(name, names);
+    throw std::invalid_argument("unknown effect '" + name + "' (" +
+                                (suggestion.empty() ? "" : suggestion + " ") +
+                                "the effects: " + LibraryNames() +
                                 "; `frictune effects` describes them)");
   }
   if (colon == std::string::npos) return effect;

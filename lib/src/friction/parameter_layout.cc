@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "frictune/data/nearest_names.h"
 #include "frictune/data/parse_number.h"
 
 namespace frictune {
@@ -54,7 +55,10 @@ int ParameterLayout::IndexOf(const std::string& name) const {
   }
   std::string names;
   for (const auto& spec : specs_) names += (names.empty() ? "" : ", ") + spec.name;
-  throw std::invalid_argument("unknown parameter '" + name + "' (this model has " + names + ")");
+  const std::string suggestion = DidYouMean(name, Names());
+  throw std::invalid_argument("unknown parameter '" + name + "' (" +
+                              (suggestion.empty() ? "" : suggestion + " ") + "this model has " +
+                              names + ")");
 }
 
 ParameterBounds ParameterLayout::DefaultBounds() const {

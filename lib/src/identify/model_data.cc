@@ -8,6 +8,8 @@
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/csv_text.h"
 #include "frictune/data/differentiate.h"
+#include "frictune/data/nearest_names.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/friction/effects/temperature.h"
 #include "frictune/identify/inertia_estimate.h"
 #include "frictune/identify/position_period.h"
@@ -30,13 +32,10 @@ std::string ColumnsPresent(const Measurements& data) {
 
 // True when `data` has a column of the '|' alternatives in `columns`.
 bool HasColumn(const Measurements& data, const std::string& columns) {
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t end = columns.find('|', begin);
-    if (Signal(data, columns.substr(begin, end - begin))) return true;
-    if (end == std::string::npos) return false;
-    begin = end + 1;
+  for (const std::string& column : SplitText(columns, '|')) {
+    if (Signal(data, column)) return true;
   }
+  return false;
 }
 
 std::string Readable(const std::string& columns) {
@@ -97,9 +96,13 @@ void CheckModelInputs(const Measurements& data, const FrictionModel& model) {
   for (const Effect& effect : model.effects()) {
     for (const std::string& columns : InfoOf(effect.kind).columns) {
       if (!HasColumn(data, columns)) {
+        std::vector<std::string> present;
+        for (const auto& [name, values] : data.signals) present.push_back(name);
+        const std::string misspelt = MisspeltColumn(SplitText(columns, '|'), present);
         throw DataError(data.source + ": effect " + InfoOf(effect.kind).name + " needs the " +
                         Readable(columns) + " column, which the data lack (columns: " +
-                        ColumnsPresent(data) + ")");
+                        ColumnsPresent(data) + (misspelt.empty() ? "" : "; " + misspelt) +
+                        ")");
       }
     }
   }

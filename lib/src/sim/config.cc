@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "frictune/data/nearest_names.h"
 #include "frictune/friction/model_json.h"
 
 namespace frictune {
@@ -80,12 +81,19 @@ nlohmann::json ParseOverrideValue(const ConfigField& field, const std::string& t
   return integer;
 }
 
-std::string UnknownKey(const std::string& key) {
-  return "unknown key '" + key + "' (the keys are those of data/picking_manipulator.json)";
+// "unknown key 'plant.payloda' (did you mean plant.payload? the keys are ...)", the
+// suggestion from `fields`, the keys it may be a slip for.
+std::string UnknownKey(const std::string& key, const std::vector<ConfigField>& fields) {
+  std::vector<std::string> keys;
+  for (const ConfigField& field : fields) keys.push_back(field.key);
+  const std::string suggestion = DidYouMean(key, keys);
+  return "unknown key '" + key + "' (" + (suggestion.empty() ? "" : suggestion + " ") +
+         "the keys are those of data/picking_manipulator.json)";
 }
 
-[[noreturn]] void RejectUnknown(const std::string& source, const std::string& key) {
-  throw std::invalid_argument(source + ": " + UnknownKey(key));
+[[noreturn]] void RejectUnknown(const std::string& source, const std::string& key,
+                                const std::vector<ConfigField>& fields) {
+  throw std::invalid_argument(source + ": " + UnknownKey(key, fields));
 }
 
 }  // namespace
@@ -186,11 +194,11 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
   std::vector<ConfigField> fields = ConfigFields(*config);
   for (const auto& [section, keys] : json.items()) {
     if (section == "about") continue;  // the file's description
-    if (!keys.is_object()) RejectUnknown(source, section);
+    if (!keys.is_object()) RejectUnknown(source, section, {});  // a section, not a key
     for (const auto& [name, entry] : keys.items()) {
       const std::string key = section + "." + name;
       const ConfigField* field = FindField(fields, key);
-      if (!field) RejectUnknown(source, key);
+      if (!field) RejectUnknown(source, key, fields);
       const bool documented = entry.is_object();
       if (documented && !entry.contains("value")) {
         throw std::invalid_argument(source + ": " + key + " has no \"value\"");
@@ -213,7 +221,7 @@ void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config
   const std::string key = assignment.substr(0, equals);
   std::vector<ConfigField> fields = ConfigFields(*config);
   const ConfigField* field = FindField(fields, key);
-  if (!field) throw std::invalid_argument(UnknownKey(key));  // the caller names the source
+  if (!field) throw std::invalid_argument(UnknownKey(key, fields));  // the caller names the source
   Assign(*field, ParseOverrideValue(*field, assignment.substr(equals + 1)));
   if (key.rfind("friction.", 0) == 0) config->friction_resolved = false;
 }
