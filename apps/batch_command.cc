@@ -75,6 +75,7 @@ class BatchReporter {
 int RunBatchCommand(BatchCommandOptions options) {
   const Shard shard = options.resolved_shard;
   const Manifest manifest = ReadManifest(options.manifest_path);
+  PrintWarnings(manifest.warnings);
   const ResultStore store(options.out);
   const bool diagnose = options.command == "diagnose";
   std::unique_ptr<IdentificationPipeline> pipeline;  // identify's; outlives the analysis

@@ -61,11 +61,28 @@ TEST(ParseManifest, RejectsWhatNoRecordCanBeWrittenFor) {
   EXPECT_EQ(message("joint,log\nA,a.csv\n"),
             "m.csv:1: missing required column 'data' (a manifest has joint,data and "
             "optionally reference and metadata)");
+  EXPECT_EQ(message("joint,dta\nA,a.csv\n"),
+            "m.csv:1: missing required column 'data' (a manifest has joint,data and "
+            "optionally reference and metadata; 'dta' may be 'data' misspelt)");
   EXPECT_EQ(message("joint,data,data\n"), "m.csv:1:3: duplicate column 'data'");
   EXPECT_EQ(message("# only a comment\n"), "m.csv: no header line (expected joint,data,...)");
   EXPECT_NE(message("data,joint\na.csv,../etc/x\n").find("m.csv:2:2: joint id '../etc/x'"),
             std::string::npos);
   EXPECT_NE(message("joint,data\n,a.csv\n").find("m.csv:2:1: joint id ''"), std::string::npos);
+}
+
+// A column that may be `reference` misspelt is warned about, since every joint would run
+// without a drift check; a date column beside `data`, one edit from it, is not.
+TEST(ParseManifest, WarnsOfAColumnThatMayBeReferenceMisspelt) {
+  const Manifest misspelt = ParseManifest("joint,data,refrence\nA,a.csv,a.json\n", "m.csv", "");
+  EXPECT_EQ(misspelt.warnings,
+            (std::vector<std::string>{"m.csv: no 'reference' column, so no joint is checked for "
+                                      "drift; 'refrence' may be 'reference' misspelt (it is read "
+                                      "as metadata)"}));
+  EXPECT_TRUE(misspelt.entries[0].reference_path.empty());
+  EXPECT_TRUE(ParseManifest("joint,data,date\nA,a.csv,2026-06\n", "m.csv", "").warnings.empty());
+  EXPECT_TRUE(
+      ParseManifest("joint,data,reference,referee\nA,a.csv,a.json,x\n", "m.csv", "").warnings.empty());
 }
 
 TEST(IsValidJointId, AcceptsPortableFileNamesOnly) {

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "frictune/data/csv_text.h"
+#include "frictune/data/nearest_names.h"
 
 namespace frictune {
 namespace {
@@ -56,10 +57,19 @@ Manifest ParseManifest(const std::string& text, const std::string& source,
     }
   }
   if (joint_column < 0 || data_column < 0) {
+    const std::string missing = joint_column < 0 ? "joint" : "data";
+    const std::string misspelt = MisspeltColumn({missing}, manifest.metadata_columns);
     ThrowDataError(source, header.line, 0,
-                   std::string("missing required column '") +
-                       (joint_column < 0 ? "joint" : "data") +
-                       "' (a manifest has joint,data and optionally reference and metadata)");
+                   "missing required column '" + missing +
+                       "' (a manifest has joint,data and optionally reference and metadata" +
+                       (misspelt.empty() ? "" : "; " + misspelt) + ")");
+  }
+  if (reference_column < 0) {
+    const std::string misspelt = MisspeltColumn({"reference"}, manifest.metadata_columns);
+    if (!misspelt.empty()) {
+      manifest.warnings.push_back(source + ": no 'reference' column, so no joint is checked for "
+                                  "drift; " + misspelt + " (it is read as metadata)");
+    }
   }
 
   std::map<std::string, std::size_t> index_of;

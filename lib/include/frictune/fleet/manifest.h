@@ -29,6 +29,9 @@ struct Manifest {
   // One entry per joint id, in the order of first appearance. Rows that repeat an id
   // are folded into the first one, which then carries an error naming every line.
   std::vector<ManifestEntry> entries;
+  // What may be a mistake but does not stop the run: a metadata column that looks like
+  // `reference` misspelt when there is no `reference` column.
+  std::vector<std::string> warnings;
 };
 
 // A joint id must be usable as a file name on every system: 1 to 128 characters from
