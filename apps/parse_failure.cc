@@ -115,7 +115,7 @@ std::string ParseFailureMessage(const CLI::App* app, const CLI::Error& error) {
     message = UnknownOption(*app, *command, path, first.substr(0, first.find('=')));
   } else if (extra && command != app && !extras.empty()) {
     message = UnexpectedArgument(*command, path, extras.front());
-  } else if (extra) {
+  } else if (extra && command == app) {
     std::vector<std::string> names;
     for (const CLI::App* other : Commands(*app)) names.push_back(other->get_name());
     if (extras.empty()) {
