@@ -161,7 +161,7 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       ->add_option("--command", options->command,
                    "identify (fit each log) or diagnose (where the model fails, which\n"
                    "effect is missing)")
-      ->check(CLI::IsMember({"identify", "diagnose"}))
+      ->check(OneOf({"identify", "diagnose"}))
       ->capture_default_str();
   // Options of one command only, refused with the other.
   std::vector<const CLI::Option*> identify_only = {

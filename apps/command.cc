@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
 
+#include "frictune/data/nearest_names.h"
 #include "frictune/data/parse_number.h"
 
 #include "frictune/report/html_report.h"
@@ -107,6 +109,22 @@ CLI::Validator WholeNumber(std::uint64_t min, std::uint64_t max) {
         return ParseWholeNumber(text, min, max) ? "" : rule + text + "' was given";
       },
       name);
+}
+
+CLI::Validator OneOf(const std::vector<std::string>& choices) {
+  std::string listed, shown;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    listed += (i ? ", " : "") + choices[i];
+    shown += (i ? "," : "") + choices[i];
+  }
+  return CLI::Validator(
+      [choices, listed](std::string& text) -> std::string {
+        if (std::find(choices.begin(), choices.end(), text) != choices.end()) return "";
+        const std::string suggestion = DidYouMean(text, choices);
+        return "must be one of " + listed + ", while '" + text + "' was given" +
+               (suggestion.empty() ? "" : "; " + suggestion);
+      },
+      "{" + shown + "}");
 }
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {

@@ -67,6 +67,11 @@ inline constexpr std::uint64_t kLargestInt = std::numeric_limits<int>::max();
 inline constexpr std::uint64_t kLargestInt64 = std::numeric_limits<std::int64_t>::max();
 inline constexpr std::uint64_t kLargestUint64 = std::numeric_limits<std::uint64_t>::max();
 
+// The rule of an option that takes one of a few words, checked while parsing:
+// "--controller: must be one of anftsm, smc, tsm, ntsm, pid, while 'anftms' was given; did
+// you mean anftsm?". --help shows the words as CLI::IsMember does, {anftsm,smc,...}.
+CLI::Validator OneOf(const std::vector<std::string>& choices);
+
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);
 

@@ -243,7 +243,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       "Model and parameters: identify JSON (its 'model' and 'params') or an object of\n"
       "parameter names; its effects are kept");
   command->add_option("--preset", options->preset, "Named parameter set (default paper-table2)")
-      ->check(CLI::IsMember({"paper-table2"}))
+      ->check(OneOf({"paper-table2"}))
       ->excludes(params);
   command
       ->add_option("--effect", options->effects,
@@ -251,7 +251,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
                    "(e.g. position-ripple:harmonics=3,ripple_a1=0.2); repeatable")
       ->check(Checked("EFFECT", [](const std::string& text) { ParseHiddenEffect(text); }));
   command->add_option("--motion", options->motion, "sweep | segments | sinusoid | reversals")
-      ->check(CLI::IsMember({"sweep", "segments", "sinusoid", "reversals"}))
+      ->check(OneOf({"sweep", "segments", "sinusoid", "reversals"}))
       ->capture_default_str();
   const std::string motion = "Motion";
   auto* speeds =
@@ -336,7 +336,7 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->capture_default_str();
   command->add_option("--column", options->column,
                       "Write 'torque' [N*m] or motor 'current' [A] through the drive")
-      ->check(CLI::IsMember({"torque", "current"}))
+      ->check(OneOf({"torque", "current"}))
       ->capture_default_str();
   AddDriveOptions(*command, &options->drive);
   command->add_option("-o,--output", options->output_path, "Output CSV")->required();

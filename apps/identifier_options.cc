@@ -81,7 +81,7 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
           "GA settings: frictune (default: 4 islands, ln vs genes, mutation steps\n"
           "over eight decades) or paper (section 3.3 exactly: one population, linear\n"
           "genes, uniform mutation steps over the range); other GA options override it")
-      ->check(CLI::IsMember({"frictune", "paper"}))
+      ->check(OneOf({"frictune", "paper"}))
       ->default_str("frictune")
       ->group(ga);
   command.add_option("--seed", p.ga.seed, "Random seed (GA and stochastic NLopt algorithms)")

@@ -176,7 +176,7 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
         help + " (sets " + key + ")");
   };
   flag("--controller", "controller.kind", "anftsm | smc | tsm | ntsm | pid")
-      ->check(CLI::IsMember(ControllerKinds()));
+      ->check(OneOf(ControllerKinds()));
   flag("--load", "plant.payload", "True payload [kg]");
   flag("--nominal-load", "controller.nominal_payload", "Payload the controller assumes [kg]");
   flag("--friction", "friction.model",
@@ -190,9 +190,9 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
           "Friction compensation: on (the plant's model) | off | an identify JSON "
           "(sets friction.compensation)");
   flag("--reference", "reference.kind", "sinusoid | step | point-to-point")
-      ->check(CLI::IsMember({"sinusoid", "step", "point-to-point"}));
+      ->check(OneOf({"sinusoid", "step", "point-to-point"}));
   flag("--disturbance", "disturbance.kind", "none | step | sinusoid | noise | sum")
-      ->check(CLI::IsMember({"none", "step", "sinusoid", "noise", "sum"}));
+      ->check(OneOf({"none", "step", "sinusoid", "noise", "sum"}));
   command
       ->add_option_function<std::string>(
           "--switching",
@@ -203,9 +203,9 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
             }
           },
           "sat | sgn for every sliding-mode controller (sets *.switching)")
-      ->check(CLI::IsMember({"sat", "sgn"}));
+      ->check(OneOf({"sat", "sgn"}));
   flag("--sensor", "sensor.kind", "exact | encoder (quantised, noisy, differentiated speed)")
-      ->check(CLI::IsMember({"exact", "encoder"}));
+      ->check(OneOf({"exact", "encoder"}));
   flag("--duration", "scenario.duration", "Simulated time [s]");
   flag("--sample-time", "control.sample_time", "Controller period [s]");
   flag("--substeps", "control.substeps", "RK4 steps per period");

@@ -256,7 +256,7 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
                       "Base configuration JSON (keys of data/picking_manipulator.json)")
       ->check(CLI::ExistingFile);
   command->add_option("--controller", options->controller, "anftsm | smc | tsm | ntsm | pid")
-      ->check(CLI::IsMember(ControllerKinds()));
+      ->check(OneOf(ControllerKinds()));
   command->add_option("--scenarios", options->scenarios_path, "Scenario and objective JSON")
       ->check(CLI::ExistingFile);
   command->add_option("--variables", options->variables,
@@ -277,7 +277,7 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
       ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str();
   command->add_option("--combine", options->combine, "worst | mean over the scenarios")
-      ->check(CLI::IsMember({"worst", "mean"}));
+      ->check(OneOf({"worst", "mean"}));
   command->add_option("--require", options->requirements,
                       "NAME=LIMIT: convergence_time [s], max_abs_current [A], chattering [A/s]")
       ->allow_extra_args(false);

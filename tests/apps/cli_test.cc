@@ -325,6 +325,25 @@ TEST_F(Cli, AMissingOrRepeatedValueIsSaidInWords) {
   for (const UsageError& c : cases) ExpectUsageError(c);
 }
 
+// An option that takes one of a few words lists them and names the nearest to a slip,
+// where CLI::IsMember says "anftms not in {anftsm,smc,tsm,ntsm,pid}"; --help shows the
+// words as before.
+TEST_F(Cli, AWordOptionListsItsWordsAndTheNearestOne) {
+  const UsageError cases[] = {
+      {"simulate --controller anftms",
+       "--controller: must be one of anftsm, smc, tsm, ntsm, pid, while 'anftms' was given; "
+       "did you mean anftsm?"},
+      {"tune --controller lqr",
+       "--controller: must be one of anftsm, smc, tsm, ntsm, pid, while 'lqr' was given"},
+      {"identify " + testing::Table2SweepPath() + " --preset papr",
+       "--preset: must be one of frictune, paper, while 'papr' was given; did you mean paper?"},
+  };
+  for (const UsageError& c : cases) ExpectUsageError(c);
+  const CommandResult help = Frictune("tune --help");
+  EXPECT_NE(help.output.find("--controller TEXT:{anftsm,smc,tsm,ntsm,pid}"), std::string::npos)
+      << help.output;
+}
+
 // The default of 4 islands is one the user never chose: the message says so and what to
 // change.
 TEST_F(Cli, APopulationTooSmallForItsIslandsSaysWhatToChange) {
