@@ -61,6 +61,9 @@ TEST(DidYouMean, ListsTheNearestWithTheirPrefix) {
   EXPECT_EQ(DidYouMean("plant.payloda", {"plant.payload", "plant.mass"}),
             "did you mean plant.payload?");
   EXPECT_EQ(DidYouMean("zzz", options), "");
+  // Three are listed, four are no suggestion.
+  EXPECT_EQ(DidYouMean("kx", {"kp", "ki", "kd"}), "did you mean kp, ki or kd?");
+  EXPECT_EQ(DidYouMean("kx", {"kp", "ki", "kd", "k1"}), "");
 }
 
 }  // namespace

@@ -68,6 +68,12 @@ TEST(IdentificationPipeline, RejectsMalformedMethodsWithTheReason) {
   };
   EXPECT_NE(message("simplex").find("unknown method 'simplex'"), std::string::npos);
   EXPECT_NE(message("nlopt:LN_FOO").find("unknown NLopt algorithm 'LN_FOO'"), std::string::npos);
+  // A slip is named with the name it may be; a prefix of many names is not a slip.
+  EXPECT_NE(message("ga+seperable").find("unknown method 'seperable' (did you mean separable? "),
+            std::string::npos);
+  EXPECT_NE(message("nlopt:LN_BOBYQ").find("'LN_BOBYQ' (did you mean LN_BOBYQA? NLopt's names"),
+            std::string::npos);
+  EXPECT_NE(message("nlopt:LN_").find("'LN_' (NLopt's names"), std::string::npos);
   EXPECT_NE(message("ceres+ga").find("can only be the first stage"), std::string::npos);
   EXPECT_NE(message("ga+").find("empty stage"), std::string::npos);
   PipelineOptions robust;

@@ -46,7 +46,7 @@ std::vector<std::string> NearestNames(const std::string& typed,
 std::string DidYouMean(const std::string& typed, const std::vector<std::string>& names,
                        const std::string& prefix) {
   const std::vector<std::string> nearest = NearestNames(typed, names);
-  if (nearest.empty()) return "";
+  if (nearest.empty() || nearest.size() > 3) return "";
   std::string text = "did you mean ";
   for (std::size_t i = 0; i < nearest.size(); ++i) {
     if (i > 0) text += i + 1 == nearest.size() ? " or " : ", ";

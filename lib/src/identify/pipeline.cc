@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "frictune/data/nearest_names.h"
+
 namespace frictune {
 namespace {
 
@@ -16,8 +18,10 @@ std::unique_ptr<Identifier> MakeStage(const std::string& stage, const PipelineOp
     nlopt.algorithm = stage.substr(nlopt_prefix.size());
     return std::make_unique<NloptIdentifier>(nlopt);
   }
-  throw std::invalid_argument("unknown method '" + stage +
-                              "' (expected ga, separable, ceres or nlopt:ALGORITHM, joined by "
+  const std::string suggestion = DidYouMean(stage, {"ga", "separable", "ceres"});
+  throw std::invalid_argument("unknown method '" + stage + "' (" +
+                              (suggestion.empty() ? "" : suggestion + " ") +
+                              "expected ga, separable, ceres or nlopt:ALGORITHM, joined by "
                               "'+', e.g. ga+ceres)");
 }
 

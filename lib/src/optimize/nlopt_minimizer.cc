@@ -9,6 +9,9 @@
 #include <memory>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
+
+#include "frictune/data/nearest_names.h"
 
 namespace frictune {
 namespace {
@@ -16,8 +19,14 @@ namespace {
 nlopt_algorithm AlgorithmFromName(const std::string& name) {
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
   if (static_cast<int>(algorithm) < 0 || algorithm >= NLOPT_NUM_ALGORITHMS) {
-    throw std::invalid_argument("unknown NLopt algorithm '" + name +
-                                "' (NLopt's names, e.g. LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, "
+    std::vector<std::string> names;
+    for (int i = 0; i < NLOPT_NUM_ALGORITHMS; ++i) {
+      names.push_back(nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(i)));
+    }
+    const std::string suggestion = DidYouMean(name, names);
+    throw std::invalid_argument("unknown NLopt algorithm '" + name + "' (" +
+                                (suggestion.empty() ? "" : suggestion + " ") +
+                                "NLopt's names, e.g. LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, "
                                 "LD_LBFGS, LD_SLSQP, GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, "
                                 "G_MLSL_LDS)");
   }

@@ -19,7 +19,8 @@ std::vector<std::string> NearestNames(const std::string& typed,
                                       const std::vector<std::string>& names);
 
 // "did you mean a?" or "did you mean a or b?" for the NearestNames of `typed`, each
-// written with `prefix` before it ("--" for options); empty when none is near.
+// written with `prefix` before it ("--" for options); empty when none is near, or when
+// more than three are (a prefix such as "LN_" of a score of NLopt's names is no slip).
 std::string DidYouMean(const std::string& typed, const std::vector<std::string>& names,
                        const std::string& prefix = "");
 
