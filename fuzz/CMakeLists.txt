@@ -25,6 +25,7 @@ add_library(frictune_parsers STATIC
   ${lib}/src/data/csv_reader.cc
   ${lib}/src/data/drive.cc
   ${lib}/src/data/measurements.cc
+  ${lib}/src/data/nearest_names.cc
   ${lib}/src/data/parse_number.cc
   ${lib}/src/data/speed_sweep.cc
   ${lib}/src/friction/stribeck.cc
