@@ -104,6 +104,26 @@ TEST(Config, OverridesAndFilesRejectUnknownKeysAndWrongTypes) {
               "unknown key 'plant.payloda' (did you mean plant.payload? the keys are those of "
               "data/picking_manipulator.json)");
   }
+  // A section must hold keys: a known one given a value says so, an unknown one is named
+  // with the section it may be.
+  const struct {
+    nlohmann::json json;
+    std::string message;
+  } sections[] = {
+      {{{"plant", 3}},
+       "my.json: section 'plant' must be an object of keys, as in data/picking_manipulator.json"},
+      {{{"plnt", 3}},
+       "my.json: unknown section 'plnt' (did you mean plant? the sections are those of "
+       "data/picking_manipulator.json)"},
+  };
+  for (const auto& section : sections) {
+    try {
+      ApplyConfigJson(section.json, "my.json", &config);
+      ADD_FAILURE() << "no exception for " << section.json.dump();
+    } catch (const std::invalid_argument& error) {
+      EXPECT_EQ(std::string(error.what()), section.message);
+    }
+  }
   const nlohmann::json wrong = {{"control", {{"substeps", {{"value", 2.5}}}}}};
   EXPECT_THROW(ApplyConfigJson(wrong, "my.json", &config), std::invalid_argument);
 }

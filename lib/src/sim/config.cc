@@ -1,5 +1,6 @@
 #include "frictune/sim/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -194,7 +195,24 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
   std::vector<ConfigField> fields = ConfigFields(*config);
   for (const auto& [section, keys] : json.items()) {
     if (section == "about") continue;  // the file's description
-    if (!keys.is_object()) RejectUnknown(source, section, {});  // a section, not a key
+    if (!keys.is_object()) {
+      std::vector<std::string> sections;
+      for (const ConfigField& field : fields) {
+        const std::string own = field.key.substr(0, field.key.find('.'));
+        if (std::find(sections.begin(), sections.end(), own) == sections.end()) {
+          sections.push_back(own);
+        }
+      }
+      if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+        const std::string suggestion = DidYouMean(section, sections);
+        throw std::invalid_argument(source + ": unknown section '" + section + "' (" +
+                                    (suggestion.empty() ? "" : suggestion + " ") +
+                                    "the sections are those of data/picking_manipulator.json)");
+      }
+      throw std::invalid_argument(source + ": section '" + section +
+                                  "' must be an object of keys, as in "
+                                  "data/picking_manipulator.json");
+    }
     for (const auto& [name, entry] : keys.items()) {
       const std::string key = section + "." + name;
       const ConfigField* field = FindField(fields, key);
