@@ -16,12 +16,6 @@ struct CompareOptions {
   std::string methods;
 };
 
-std::string JoinMethods(const std::vector<std::string>& methods) {
-  std::string list;
-  for (const auto& method : methods) list += (list.empty() ? "" : ",") + method;
-  return list;
-}
-
 int RunCompare(CompareOptions options) {
   IdentifierSettings& settings = options.settings;
   const std::vector<std::string> methods = ParseMethodList(options.methods);
@@ -54,7 +48,7 @@ int RunCompare(CompareOptions options) {
 
 void AddCompareCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<CompareOptions>();
-  options->methods = JoinMethods(DefaultComparisonMethods());
+  options->methods = Join(DefaultComparisonMethods(), ",");
   CLI::App* command = app.add_subcommand(
       "compare", "Run several identification methods on one sweep and rank them side by side");
   command->footer(

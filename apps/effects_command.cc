@@ -40,12 +40,6 @@ std::string Number(double value) {
   return text;
 }
 
-std::string Join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : separator) + item;
-  return text;
-}
-
 // The parameters an effect adds to the base model, with their default bounds at `scale`.
 std::vector<ParameterSpec> EffectParameters(const EffectInfo& info, const DataScale& scale) {
   Effect effect;
