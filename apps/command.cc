@@ -112,7 +112,7 @@ CLI::Validator WholeNumber(std::uint64_t min, std::uint64_t max) {
 }
 
 CLI::Validator OneOf(const std::vector<std::string>& choices) {
-  const std::string listed = Join(choices, ", ");
+  const std::string listed = JoinText(choices, ", ");
   return CLI::Validator(
       [choices, listed](std::string& text) -> std::string {
         if (std::find(choices.begin(), choices.end(), text) != choices.end()) return "";
@@ -120,7 +120,7 @@ CLI::Validator OneOf(const std::vector<std::string>& choices) {
         return "must be one of " + listed + ", while '" + text + "' was given" +
                (suggestion.empty() ? "" : "; " + suggestion);
       },
-      "{" + Join(choices, ",") + "}");
+      "{" + JoinText(choices, ",") + "}");
 }
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {
@@ -135,12 +135,6 @@ void AddDriveOptions(CLI::App& command, Drive* drive) {
                      "Motor torque constant kT [N*m/A]")
       ->check(DriveCheck(&Drive::torque_constant))
       ->capture_default_str();
-}
-
-std::string Join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : separator) + item;
-  return text;
 }
 
 std::string Format(const char* format, double value) {

@@ -75,9 +75,6 @@ CLI::Validator OneOf(const std::vector<std::string>& choices);
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);
 
-// `items` with `separator` between them, e.g. Join({"ga", "ceres"}, ",") is "ga,ceres".
-std::string Join(const std::vector<std::string>& items, const std::string& separator);
-
 // One number through a printf format, e.g. Format("%.3f s", 1.5).
 std::string Format(const char* format, double value);
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "command.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/identify/comparison.h"
 #include "frictune/report/comparison_report.h"
 #include "frictune/report/curves_json.h"
@@ -48,7 +49,7 @@ int RunCompare(CompareOptions options) {
 
 void AddCompareCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<CompareOptions>();
-  options->methods = Join(DefaultComparisonMethods(), ",");
+  options->methods = JoinText(DefaultComparisonMethods(), ",");
   CLI::App* command = app.add_subcommand(
       "compare", "Run several identification methods on one sweep and rank them side by side");
   command->footer(

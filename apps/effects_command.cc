@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "frictune/data/csv_reader.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/friction/friction_model.h"
 #include "frictune/identify/model_data.h"
 #include "frictune/report/output_file.h"
@@ -68,7 +69,7 @@ int RunEffects(const EffectsOptions& options) {
     const std::vector<std::string>& columns = info.columns;
     std::cout << "\n" << info.name << ": " << info.physics << "\n"
               << "  term:       " << info.equation << "\n"
-              << "  columns:    " << (columns.empty() ? "speed only" : Join(columns, ", ")) << "\n"
+              << "  columns:    " << (columns.empty() ? "speed only" : JoinText(columns, ", ")) << "\n"
               << "  options:    " << (info.options.empty() ? "none" : info.options) << "\n"
               << "  reference:  " << info.reference << "\n";
     nlohmann::json parameters = nlohmann::json::array();

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "command.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/friction/model_json.h"
 #include "frictune/report/html_report.h"
 #include "frictune/report/output_file.h"
@@ -24,20 +25,14 @@ int RunReport(const ReportOptions& options) {
     page = RenderHtmlReport(results);
   } catch (const std::invalid_argument& error) {
     // Name the files: the message alone does not say which result was wrong.
-    std::string files;
-    for (const std::string& path : options.result_paths) files += (files.empty() ? "" : ", ") + path;
-    throw std::invalid_argument(files + ": " + error.what());
+    throw std::invalid_argument(JoinText(options.result_paths, ", ") + ": " + error.what());
   }
   WriteFileAtomically(options.output_path, page);
   std::cout << "report: " << options.output_path << " (" << page.size() / 1024 << " KiB)\n";
   return 0;
 }
 
-std::string KindList() {
-  std::string list;
-  for (const std::string& kind : ReportKinds()) list += (list.empty() ? "" : ", ") + kind;
-  return list;
-}
+std::string KindList() { return JoinText(ReportKinds(), ", "); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/friction/model_json.h"
 #include "frictune/report/output_file.h"
 #include "frictune/sim/config.h"
@@ -167,9 +168,7 @@ std::string Cell(const ScenarioOutcome& o) {
   std::string text = (m.convergence_time ? Format("%6.3f s", *m.convergence_time) : " never  ") +
                      Format(" %8.5f", m.iae) + Format(" %8.5f", m.itae) +
                      Format(" %5.2f A", m.max_abs_current) + Format(" %8.3f", m.chattering);
-  std::string violated;
-  for (const std::string& name : o.violated) violated += (violated.empty() ? "" : ",") + name;
-  return text + "  " + (violated.empty() ? "met" : "not met: " + violated);
+  return text + "  " + (o.violated.empty() ? "met" : "not met: " + JoinText(o.violated, ","));
 }
 
 void PrintResult(const Setup& setup, const TuneResult& r) {

@@ -43,5 +43,20 @@ TEST(ParseWholeNumber, TakesDigitsWithinTheRangeOnly) {
   }
 }
 
+TEST(SplitText, KeepsEmptyItemsButNoTrailingOne) {
+  EXPECT_EQ(SplitText("a,b,,c", ','), (std::vector<std::string>{"a", "b", "", "c"}));
+  EXPECT_EQ(SplitText("a,", ','), (std::vector<std::string>{"a"}));
+  EXPECT_TRUE(SplitText("", ',').empty());
+}
+
+// JoinText undoes SplitText for items without the separator, and puts it only between.
+TEST(JoinText, PutsTheSeparatorBetweenItemsOnly) {
+  EXPECT_EQ(JoinText({}, ", "), "");
+  EXPECT_EQ(JoinText({"ga"}, ", "), "ga");
+  EXPECT_EQ(JoinText({"ga", "", "ceres"}, ", "), "ga, , ceres");
+  const std::vector<std::string> items = {"ga", "ceres", "separable"};
+  EXPECT_EQ(SplitText(JoinText(items, ","), ','), items);
+}
+
 }  // namespace
 }  // namespace frictune

@@ -41,4 +41,10 @@ std::vector<std::string> SplitText(const std::string& text, char separator) {
   return parts;
 }
 
+std::string JoinText(const std::vector<std::string>& items, const std::string& separator) {
+  std::string text;
+  for (std::size_t i = 0; i < items.size(); ++i) text += (i ? separator : "") + items[i];
+  return text;
+}
+
 }  // namespace frictune

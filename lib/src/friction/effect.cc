@@ -17,9 +17,9 @@
 namespace frictune {
 namespace {
 
-std::string LibraryNames() {
-  std::string names;
-  for (const auto& info : EffectLibrary()) names += (names.empty() ? "" : ", ") + info.name;
+std::vector<std::string> LibraryNames() {
+  std::vector<std::string> names;
+  for (const auto& info : EffectLibrary()) names.push_back(info.name);
   return names;
 }
 
@@ -85,12 +85,11 @@ Effect ParseEffect(const std::string& specification) {
     }
   }
   if (!found) {
-    std::vector<std::string> names;
-    for (const auto& info : EffectLibrary()) names.push_back(info.name);
+    const std::vector<std::string> names = LibraryNames();
     const std::string suggestion = DidYouMean(name, names);
     throw std::invalid_argument("unknown effect '" + name + "' (" +
                                 (suggestion.empty() ? "" : suggestion + " ") +
-                                "the effects: " + LibraryNames() +
+                                "the effects: " + JoinText(names, ", ") +
                                 "; `frictune effects` describes them)");
   }
   if (colon == std::string::npos) return effect;

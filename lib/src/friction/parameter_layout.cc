@@ -53,12 +53,11 @@ int ParameterLayout::IndexOf(const std::string& name) const {
   for (int i = 0; i < size(); ++i) {
     if (specs_[i].name == name) return i;
   }
-  std::string names;
-  for (const auto& spec : specs_) names += (names.empty() ? "" : ", ") + spec.name;
-  const std::string suggestion = DidYouMean(name, Names());
+  const std::vector<std::string> names = Names();
+  const std::string suggestion = DidYouMean(name, names);
   throw std::invalid_argument("unknown parameter '" + name + "' (" +
                               (suggestion.empty() ? "" : suggestion + " ") + "this model has " +
-                              names + ")");
+                              JoinText(names, ", ") + ")");
 }
 
 ParameterBounds ParameterLayout::DefaultBounds() const {

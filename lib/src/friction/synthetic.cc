@@ -237,11 +237,9 @@ HiddenEffect ParseHiddenEffect(const std::string& specification) {
   const std::vector<std::string> names = EffectParameterNames(hidden.effect);
   for (const auto& [key, value] : hidden.values) {
     if (std::find(names.begin(), names.end(), key) == names.end()) {
-      std::string list;
-      for (const std::string& known : names) list += (list.empty() ? "" : ", ") + known;
       throw std::invalid_argument("effect '" + specification + "': " + key +
                                   " is not a parameter of " + EffectSpecification(hidden.effect) +
-                                  " (its parameters: " + list + ")");
+                                  " (its parameters: " + JoinText(names, ", ") + ")");
     }
   }
   return hidden;

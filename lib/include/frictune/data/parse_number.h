@@ -29,4 +29,8 @@ std::optional<std::uint64_t> ParseWholeNumber(std::string_view text, std::uint64
 // separator adds none), for parsers of command-line lists.
 std::vector<std::string> SplitText(const std::string& text, char separator);
 
+// The other way: `items` with `separator` between them, JoinText({"ga", "ceres"}, ", ") is
+// "ga, ceres", for lists in messages and defaults.
+std::string JoinText(const std::vector<std::string>& items, const std::string& separator);
+
 }  // namespace frictune
