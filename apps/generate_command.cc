@@ -149,7 +149,7 @@ int RunGenerate(GenerateOptions options) {
   }
   std::vector<HiddenEffect> hidden;
   for (const std::string& effect : options.effects) hidden.push_back(ParseHiddenEffect(effect));
-  const ParameterizedModel truth = WithHiddenEffects(base, hidden, motion);
+  const ParameterizedModel truth = WithHiddenEffects(base, hidden, SizesOf(motion));
   Measurements data = GenerateMeasurements(truth, motion, options.noise_sd, options.seed);
   PrintWarnings(UndeterminedWarnings(truth, data));
 

@@ -38,6 +38,11 @@ void PrintMetrics(const SimulationConfig& config, const SimulationResult& result
             << " kg (controller assumes " << config.nominal_payload << " kg), J = "
             << Format("%.4g", result.inertia) << " kg*m^2, " << result.trajectory.size()
             << " samples\n";
+  if (!config.friction_unmodelled_effects.empty()) {
+    std::cout << "plant friction " << config.friction_model << " with the unmodelled effects '"
+              << config.friction_unmodelled_effects << "', compensation "
+              << config.friction_compensation << '\n';
+  }
   std::cout << "  convergence time (|e| <= " << config.metrics.tolerance << " rad)  "
             << (m.convergence_time ? Format("%.3f s", *m.convergence_time) : "not reached")
             << '\n'
@@ -80,14 +85,16 @@ std::vector<CommandLineSetting> ApplyCommandLine(const SimulateOptions& options,
   return settings;
 }
 
-// Runs the simulation. The library names a bad setting by its key at the start of the
-// message: when the command line set that key, the error is a usage error; otherwise the
-// value came from the configuration file (the defaults are valid), which is named.
-SimulationResult SimulateNamingTheSource(const SimulationConfig& config,
-                                         const std::vector<CommandLineSetting>& settings,
-                                         const std::string& config_path) {
+// Runs `step` of a run (resolving the friction, simulating). The library names a bad
+// setting by its key at the start of the message: when the command line set that key,
+// the error is a usage error; otherwise the value came from the configuration file (the
+// defaults are valid), which is named.
+template <typename Step>
+auto NamingTheSource(const Step& step, const SimulationConfig& config,
+                     const std::vector<CommandLineSetting>& settings,
+                     const std::string& config_path) {
   try {
-    return Simulate(config);
+    return step();
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     for (auto setting = settings.rbegin(); setting != settings.rend(); ++setting) {
@@ -133,13 +140,14 @@ int RunSimulate(const SimulateOptions& options) {
   }
   const std::vector<CommandLineSetting> settings = ApplyCommandLine(options, &config);
   WarnInapplicable(config, settings);
-  ResolveFriction(&config);
+  NamingTheSource([&config] { ResolveFriction(&config); }, config, settings, options.config_path);
   PrintWarnings(config.plant_friction.model.notes);
   if (config.compensation_friction.enabled &&
       config.friction_compensation != "model" && config.friction_compensation != "on") {
     PrintWarnings(config.compensation_friction.model.notes);
   }
-  const SimulationResult result = SimulateNamingTheSource(config, settings, options.config_path);
+  const SimulationResult result = NamingTheSource([&config] { return Simulate(config); }, config,
+                                                  settings, options.config_path);
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));
   }
@@ -187,8 +195,13 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
           [options](const std::string& value) {
             options->flags.push_back({"--compensation", "friction.compensation", value});
           },
-          "Friction compensation: on (the plant's model) | off | an identify JSON "
-          "(sets friction.compensation)");
+          "Friction compensation: on (the --friction model, without --unmodelled) | off | an "
+          "identify JSON (sets friction.compensation)");
+  flag("--unmodelled", "friction.unmodelled_effects",
+       "Effects the plant's friction has beyond --friction, left out of the compensation:\n"
+       "NAME[:key=value,...] as for generate --effect, several separated by ';', e.g.\n"
+       "'position-ripple:harmonics=1,ripple_a1=0.5'; parameters not given take generate's\n"
+       "default sizes for the commanded motion ('frictune effects' lists the effects)");
   flag("--reference", "reference.kind", "sinusoid | step | point-to-point")
       ->check(OneOf({"sinusoid", "step", "point-to-point"}));
   flag("--disturbance", "disturbance.kind", "none | step | sinusoid | noise | sum")

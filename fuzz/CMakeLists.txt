@@ -33,6 +33,7 @@ add_library(frictune_parsers STATIC
   ${lib}/src/friction/effect.cc
   ${lib}/src/friction/friction_model.cc
   ${lib}/src/friction/model_json.cc
+  ${lib}/src/friction/synthetic.cc
   ${lib}/src/friction/effects/stribeck_exponent.cc
   ${lib}/src/friction/effects/temperature.cc
   ${lib}/src/friction/effects/load_dependent.cc
@@ -41,7 +42,8 @@ add_library(frictune_parsers STATIC
   ${lib}/src/friction/effects/position_ripple.cc
   ${lib}/src/friction/effects/inertia.cc
   ${lib}/src/plant/joint_friction.cc
-  ${lib}/src/sim/config.cc)
+  ${lib}/src/sim/config.cc
+  ${lib}/src/sim/reference.cc)
 target_include_directories(frictune_parsers PUBLIC ${lib}/include)
 target_link_libraries(frictune_parsers PUBLIC nlohmann_json::nlohmann_json)
 
@@ -57,7 +59,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 add_library(frictune_scenarios STATIC
   ${lib}/src/data/differentiate.cc
-  ${lib}/src/friction/synthetic.cc
   ${lib}/src/identify/bounded_least_squares.cc
   ${lib}/src/identify/bounds.cc
   ${lib}/src/identify/identifier.cc
@@ -82,7 +83,6 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/plant/manipulator.cc
   ${lib}/src/sim/encoder.cc
   ${lib}/src/sim/metrics.cc
-  ${lib}/src/sim/reference.cc
   ${lib}/src/sim/simulation.cc
   ${lib}/src/sim/simulator.cc
   ${lib}/src/sim/trajectory.cc
@@ -99,4 +99,3 @@ foreach(name csv_reader sim_config command_line fit_json tune_scenarios)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_tune_scenarios PRIVATE frictune_scenarios)
-target_link_libraries(fuzz_command_line PRIVATE frictune_scenarios)  # generate's --effect

@@ -74,7 +74,7 @@ void Hidden(const std::string& value) {
   frictune::SyntheticMotion sweep;
   sweep.speeds = frictune::ParseSpeedSweep("log:0.02:5:10");
   const frictune::ParameterizedModel truth =
-      frictune::WithHiddenEffects(frictune::PaperTable2Model(), {hidden}, sweep);
+      frictune::WithHiddenEffects(frictune::PaperTable2Model(), {hidden}, frictune::SizesOf(sweep));
   Require(static_cast<int>(truth.params.size()) == truth.model.ParameterCount());
   for (double p : truth.params) Require(std::isfinite(p));
   const std::vector<std::string> names = truth.model.ParameterNames();

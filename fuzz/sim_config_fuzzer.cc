@@ -1,7 +1,11 @@
 // The simulation configuration file (ApplyConfigJson) on arbitrary JSON: it either
 // applies the keys or throws std::invalid_argument naming the source; what it applied
-// writes back (ConfigToJson) and reads again to the same configuration.
+// writes back (ConfigToJson) and reads again to the same configuration. A configuration
+// whose frictions are built in (no file to read) then resolves them (ResolveFriction,
+// the unmodelled effects parsed and sized) into finite parameters, or throws
+// std::invalid_argument.
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
@@ -25,5 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   frictune::SimulationConfig again;
   frictune::ApplyConfigJson(written, "written", &again);
   if (frictune::ConfigToJson(again) != written) std::abort();
+  const auto built_in = [](const std::string& name) {
+    return name == "paper-table2" || name == "none" || name == "off" || name == "model" ||
+           name == "on";
+  };
+  if (!built_in(config.friction_model) || !built_in(config.friction_compensation)) return 0;
+  try {
+    frictune::ResolveFriction(&config);
+  } catch (const std::invalid_argument&) {
+    return 0;
+  }
+  for (double p : config.plant_friction.model.params) {
+    if (!std::isfinite(p)) std::abort();
+  }
   return 0;
 }

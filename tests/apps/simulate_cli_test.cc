@@ -130,6 +130,30 @@ TEST(SimulateCli, CompensationOnIsTheSameThroughTheFlagAndSet) {
   EXPECT_NE(flag.output, off.output);  // compensation changes the run, so the test can fail
 }
 
+// --unmodelled gives the plant a ripple that the compensation leaves out, as the key
+// does; the run says so and changes; a bad effect is an error naming the key.
+TEST(SimulateCli, UnmodelledEffectsReachThePlantAndAreNamed) {
+  const std::string ripple = "position-ripple:harmonics=1,ripple_period=0.02,ripple_a1=1";
+  const CommandResult flag = Simulate("--duration 0.5 --unmodelled " + ripple);
+  const CommandResult set = Simulate("--duration 0.5 --set friction.unmodelled_effects=" + ripple);
+  const CommandResult plain = Simulate("--duration 0.5");
+  ASSERT_EQ(flag.exit_code, 0) << flag.output;
+  EXPECT_EQ(flag.output, set.output);
+  EXPECT_NE(flag.output.find("plant friction paper-table2 with the unmodelled effects '" + ripple +
+                             "', compensation model\n"),
+            std::string::npos)
+      << flag.output;
+  EXPECT_EQ(plain.output.find("unmodelled"), std::string::npos);
+  EXPECT_NE(flag.output.substr(flag.output.find("  convergence")),
+            plain.output.substr(plain.output.find("  convergence")));
+  const CommandResult bad = Simulate("--duration 0.5 --unmodelled ripple");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.output.rfind("error: --unmodelled 'ripple': friction.unmodelled_effects 'ripple': "
+                             "unknown effect 'ripple'", 0),
+            0u)
+      << bad.output;
+}
+
 // A loop unstable enough to leave the finite numbers stops with exit 1 and says when.
 TEST(SimulateCli, ADivergedRunExitsOneSayingWhen) {
   const std::string json_path = TempPath("diverged.json");

@@ -320,7 +320,7 @@ TEST_F(FleetCli, ADiagnosedFleetNamesTheMissingEffectAndStillFlagsDrift) {
   SyntheticMotion sweep;
   sweep.speeds = ParseSpeedSweep("log:0.02:5:50");
   const ParameterizedModel drag = WithHiddenEffects(
-      PaperTable2Model(), {ParseHiddenEffect("quadratic-viscous:cq_pos=0.3,cq_neg=0.3")}, sweep);
+      PaperTable2Model(), {ParseHiddenEffect("quadratic-viscous:cq_pos=0.3,cq_neg=0.3")}, SizesOf(sweep));
   for (int j = 0; j < 4; ++j) {
     const std::string id = "drag" + std::to_string(j);
     WriteText(Path("drag/" + id + ".csv"),

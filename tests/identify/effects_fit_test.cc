@@ -68,7 +68,7 @@ SyntheticMotion MotionFor(const std::string& effect) {
 // period kept: the motion sets it).
 ParameterizedModel Truth(const std::string& effects, const SyntheticMotion& motion,
                          double size = 1.0) {
-  ParameterizedModel truth = WithDefaultEffects(PaperTable2Model(), ParseEffectList(effects), motion);
+  ParameterizedModel truth = WithDefaultEffects(PaperTable2Model(), ParseEffectList(effects), SizesOf(motion));
   const std::vector<std::string> names = truth.model.ParameterNames();
   for (std::size_t i = StribeckParameters::kSize; i < names.size(); ++i) {
     if (names[i] != "ripple_period") truth.params[i] *= size;
@@ -333,7 +333,7 @@ TEST(SyntheticEffectsTest, DefaultSizesFollowTheDocumentedRules) {
   motion.loads = {0.0, 4.0};
   const ParameterizedModel base = PaperTable2Model();
   const ParameterizedModel truth =
-      WithDefaultEffects(base, ParseEffectList("load-dependent,quadratic-viscous"), motion);
+      WithDefaultEffects(base, ParseEffectList("load-dependent,quadratic-viscous"), SizesOf(motion));
   EXPECT_EQ(truth.model.EffectNames(),
             (std::vector<std::string>{"load-dependent", "quadratic-viscous"}));
   for (int i = 0; i < StribeckParameters::kSize; ++i) EXPECT_EQ(truth.params[i], base.params[i]);
@@ -345,7 +345,7 @@ TEST(SyntheticEffectsTest, DefaultSizesFollowTheDocumentedRules) {
   EXPECT_NEAR(value("ks_load"), 0.3 * 0.5 * (x[1] + x[5]) / 4.0, 1e-15);
   EXPECT_NEAR(value("cq_pos"), 0.1 * (x[0] + x[3] * 2.0) / 4.0, 1e-15);
   EXPECT_NEAR(value("cq_neg"), 0.1 * (x[4] + x[7] * 2.0) / 4.0, 1e-15);
-  EXPECT_THROW(WithDefaultEffects(truth, ParseEffectList("quadratic-viscous"), motion),
+  EXPECT_THROW(WithDefaultEffects(truth, ParseEffectList("quadratic-viscous"), SizesOf(motion)),
                std::invalid_argument);
 }
 
@@ -378,7 +378,7 @@ TEST(SyntheticEffectsTest, HiddenEffectValuesReplaceTheDefaults) {
   SyntheticMotion motion;
   motion.speeds = {-1.0, 1.0};
   motion.samples_per_speed = 100;
-  const ParameterizedModel truth = WithHiddenEffects(PaperTable2Model(), {ripple}, motion);
+  const ParameterizedModel truth = WithHiddenEffects(PaperTable2Model(), {ripple}, SizesOf(motion));
   EXPECT_EQ(truth.params[truth.model.Layout(DataScale{}).IndexOf("ripple_a3")], 0.2);
   // A parameter of another harmonic count, an unknown key, a bad number: each named.
   for (const char* bad : {"position-ripple:ripple_a3=0.2", "quadratic-viscous:cq=1",

@@ -121,7 +121,7 @@ TEST(InertiaBox, ContainsTheTruthWithRoom) {
         const SyntheticMotion motion = Motion(kind, column);
         const std::string effects = others.empty() ? "inertia" : others + ",inertia";
         const ParameterizedModel sized =
-            WithDefaultEffects(PaperTable2Model(), ParseEffectList(effects), motion);
+            WithDefaultEffects(PaperTable2Model(), ParseEffectList(effects), SizesOf(motion));
         const int j = sized.model.Layout(DataScale{}).IndexOf("inertia");
         for (double factor : {0.0, 0.1, 1.0, 5.0, -1.0, -5.0}) {
           ParameterizedModel truth = sized;
@@ -142,7 +142,7 @@ TEST(InertiaBox, ContainsTheTruthWithRoom) {
 TEST(InertiaBox, AUserBoundReplacesIt) {
   const SyntheticMotion motion = Motion("sinusoid", "acceleration");
   const Measurements data = GenerateMeasurements(
-      WithDefaultEffects(PaperTable2Model(), ParseEffectList("inertia"), motion), motion, 0.02, 13);
+      WithDefaultEffects(PaperTable2Model(), ParseEffectList("inertia"), SizesOf(motion)), motion, 0.02, 13);
   const FrictionModel model(ParseEffectList("inertia"));
   const DataScale scale = ScaleOf(data);
   const int i = model.Layout(scale).IndexOf("inertia");

@@ -320,7 +320,7 @@ TEST(Uncertainty, JudgesADampingThatMayBeZeroByItsIntervalAlone) {
   motion.duration = 1.5;
   motion.sample_time = 5e-3;
   ParameterizedModel truth = WithHiddenEffects(
-      PaperTable2Model(), {ParseHiddenEffect("lugre:sigma0=3000,sigma1=0.001")}, motion);
+      PaperTable2Model(), {ParseHiddenEffect("lugre:sigma0=3000,sigma1=0.001")}, SizesOf(motion));
   const Measurements data = GenerateMeasurements(truth, motion, 0.02, 11);
   const ModelData prepared = PrepareModelData(data, truth.model);
   const FitUncertainty u = EstimateUncertainty(

@@ -5,4 +5,5 @@ target_sources(frictune_tests PRIVATE
   encoder_test.cc
   metrics_test.cc
   reference_test.cc
-  rk4_test.cc)
+  rk4_test.cc
+  unmodelled_effects_test.cc)

@@ -17,23 +17,26 @@ namespace {
 TEST(TuneScenarios, TheDefaultsCoverPayloadsStartsModelErrorAndADisturbance) {
   const std::vector<TuneScenario> s =
       ScenariosFromJson(DefaultScenariosJson(3.0), "defaults", SimulationConfig{});
-  ASSERT_EQ(s.size(), 8u);
+  ASSERT_EQ(s.size(), 9u);
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(s[i].config.plant.payload, 0.5 * (i % 3 + 1)) << s[i].name;
     EXPECT_EQ(s[i].config.scenario.initial_angle, i < 3 ? 0.0 : 0.03) << s[i].name;
     EXPECT_EQ(s[i].config.scenario.duration, 3.0);
   }
-  EXPECT_EQ(s[7].config.disturbance.kind, "sum");
-  EXPECT_EQ(s[7].config.disturbance.step_time, 1.5);
-  // Only the identified scenario compensates with something other than the plant's model.
+  EXPECT_EQ(s[8].config.disturbance.kind, "sum");
+  EXPECT_EQ(s[8].config.disturbance.step_time, 1.5);
+  // The identified scenario compensates with something other than the plant's model;
+  // the ripple scenario's plant has a ripple that its compensation (Table 2) leaves out.
   const JointFriction table2;
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 9; ++i) {
     for (const double v : {-0.05, 0.05}) {
-      EXPECT_EQ(s[i].config.plant_friction.Torque(0.0, v), table2.Torque(0.0, v));
+      EXPECT_EQ(s[i].config.plant_friction.Torque(0.0, v) == table2.Torque(0.0, v), i != 7)
+          << s[i].name;
       EXPECT_EQ(s[i].config.compensation_friction.Torque(0.0, v) == table2.Torque(0.0, v), i != 6)
           << s[i].name;
     }
   }
+  EXPECT_NEAR(s[7].config.plant_friction.Torque(0.0, 0.05) - table2.Torque(0.0, 0.05), 0.3, 1e-12);
 }
 
 // The fit is as wrong as 0.5 N*m of noise on 20 samples leaves it: off the truth, but by

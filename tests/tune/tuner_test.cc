@@ -26,7 +26,7 @@ TunerOptions Small(const std::string& optimizer, std::int64_t budget) {
   return options;
 }
 
-// The acceptance test on the eight default scenarios (2 s each): the tuned
+// The acceptance test on the nine default scenarios (2 s each): the tuned
 // ANFTSM has a lower worst-case objective than the hand-chosen start, stays within the
 // current limit, and converges sooner from the initial error on every scenario that has one.
 TEST(Tuner, TunedAnftsmBeatsTheStartOnEveryDefaultScenario) {

@@ -95,10 +95,7 @@ void Validate(const SyntheticMotion& m) {
   CheckSyntheticColumns(m.columns);
 }
 
-// The sizes of a whole motion (every payload's pass) that default effect sizes scale to.
-struct MotionSizes {
-  double max_speed = 0.0, position_span = 0.0, max_acceleration = 0.0, max_load = 0.0;
-};
+}  // namespace
 
 MotionSizes SizesOf(const SyntheticMotion& motion) {
   Validate(motion);
@@ -116,10 +113,14 @@ MotionSizes SizesOf(const SyntheticMotion& motion) {
   }
   sizes.position_span = high - low;
   for (double load : motion.loads) sizes.max_load = std::max(sizes.max_load, load);
+  sizes.mean_temperature = 0.5 * (motion.temperature_start + motion.temperature_end);
   return sizes;
 }
 
-// The default values of one effect's parameters, in its layout order (synthetic.h).
+namespace {
+
+// The default values of one effect's parameters, in its layout order (synthetic.h); NaN
+// for a size that scales to a speed when the motion does not move.
 std::vector<double> DefaultEffectValues(const Effect& effect, const double* base,
                                         const MotionSizes& sizes) {
   using S = StribeckParameters;
@@ -128,7 +129,7 @@ std::vector<double> DefaultEffectValues(const Effect& effect, const double* base
   const double fc_bar = 0.5 * (fc[0] + fc[1]);
   const double fs_bar = 0.5 * (base[S::kFsPos] + base[S::kFsNeg]);
   const double sigma_bar = 0.5 * (sigma[0] + sigma[1]);
-  const double v_max = std::max(sizes.max_speed, 1e-9);
+  const double v_max = sizes.max_speed > 0.0 ? sizes.max_speed : std::nan("");
   switch (effect.kind) {
     case EffectKind::kStribeckExponent:
       return {1.0, 1.0};
@@ -168,12 +169,10 @@ std::vector<std::string> EffectParameterNames(const Effect& effect) {
   return {names.begin() + StribeckParameters::kSize, names.end()};
 }
 
-}  // namespace
-
-ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
+// WithDefaultEffects without its check: a size the motion cannot give stays NaN.
+ParameterizedModel WithEffectDefaults(const ParameterizedModel& base,
                                       const std::vector<Effect>& effects,
-                                      const SyntheticMotion& motion) {
-  const MotionSizes sizes = SizesOf(motion);
+                                      const MotionSizes& sizes) {
   ParameterizedModel result;
   result.notes = base.notes;
   result.model = base.model;
@@ -182,7 +181,7 @@ ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
   for (std::size_t i = 0; i < base_names.size(); ++i) values.emplace_back(base_names[i], base.params[i]);
   for (Effect effect : effects) {
     if (effect.kind == EffectKind::kTemperature && !std::isfinite(effect.reference_temperature)) {
-      effect.reference_temperature = 0.5 * (motion.temperature_start + motion.temperature_end);
+      effect.reference_temperature = sizes.mean_temperature;
     }
     result.model = result.model.With(effect);
     const std::vector<double> defaults = DefaultEffectValues(effect, base.params.data(), sizes);
@@ -195,6 +194,28 @@ ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
       if (known == name) result.params.push_back(value);
     }
   }
+  return result;
+}
+
+// Throws std::invalid_argument naming a parameter left NaN by WithEffectDefaults.
+void RequireSized(const ParameterizedModel& model) {
+  const std::vector<std::string> names = model.model.ParameterNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::isnan(model.params[i])) {
+      throw std::invalid_argument("the default size of " + names[i] +
+                                  " scales to the motion's peak speed, which is zero; give " +
+                                  names[i] + " a value");
+    }
+  }
+}
+
+}  // namespace
+
+ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
+                                      const std::vector<Effect>& effects,
+                                      const MotionSizes& sizes) {
+  ParameterizedModel result = WithEffectDefaults(base, effects, sizes);
+  RequireSized(result);
   return result;
 }
 
@@ -247,10 +268,10 @@ HiddenEffect ParseHiddenEffect(const std::string& specification) {
 
 ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
                                      const std::vector<HiddenEffect>& hidden,
-                                     const SyntheticMotion& motion) {
+                                     const MotionSizes& sizes) {
   std::vector<Effect> effects;
   for (const HiddenEffect& item : hidden) effects.push_back(item.effect);
-  ParameterizedModel result = WithDefaultEffects(base, effects, motion);
+  ParameterizedModel result = WithEffectDefaults(base, effects, sizes);
   const std::vector<std::string> names = result.model.ParameterNames();
   for (const HiddenEffect& item : hidden) {
     for (const auto& [key, value] : item.values) {
@@ -258,6 +279,7 @@ ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
       result.params[at - names.begin()] = value;
     }
   }
+  RequireSized(result);
   return result;
 }
 

@@ -6,7 +6,10 @@
 #include <stdexcept>
 
 #include "frictune/data/nearest_names.h"
+#include "frictune/data/parse_number.h"
 #include "frictune/friction/model_json.h"
+#include "frictune/friction/synthetic.h"
+#include "frictune/validation.h"
 
 namespace frictune {
 namespace {
@@ -121,6 +124,7 @@ std::vector<ConfigField> ConfigFields(SimulationConfig& c) {
       {"equilibrator.stroke", &c.equilibrator.stroke},
       {"friction.model", &c.friction_model},
       {"friction.compensation", &c.friction_compensation},
+      {"friction.unmodelled_effects", &c.friction_unmodelled_effects},
       {"friction.zero_speed_band", &c.zero_speed_band},
       {"friction.temperature", &c.friction_temperature},
       {"control.sample_time", &c.control.sample_time},
@@ -260,13 +264,56 @@ JointFriction FrictionFrom(const std::string& source, const SimulationConfig& co
   return friction;
 }
 
+// The sizes of the commanded motion that default effect sizes scale to (synthetic.h):
+// x_d, x_d' and x_d'' at 1,001 instants over the scenario, the span taken from the
+// initial angle on; the payload and the gearbox temperature.
+MotionSizes CommandedSizes(const SimulationConfig& config) {
+  RequireAbove("scenario.duration", config.scenario.duration, 0.0);
+  RequireFinite("scenario.initial_angle", config.scenario.initial_angle);
+  config.reference.Validate();
+  MotionSizes sizes;
+  double low = config.scenario.initial_angle, high = low;
+  constexpr int kIntervals = 1000;
+  for (int i = 0; i <= kIntervals; ++i) {
+    const ReferenceSample x = config.reference.At(config.scenario.duration * i / kIntervals);
+    sizes.max_speed = std::max(sizes.max_speed, std::abs(x.speed));
+    sizes.max_acceleration = std::max(sizes.max_acceleration, std::abs(x.acceleration));
+    low = std::min(low, x.angle);
+    high = std::max(high, x.angle);
+  }
+  sizes.position_span = high - low;
+  sizes.max_load = config.plant.payload;
+  sizes.mean_temperature = config.friction_temperature;
+  return sizes;
+}
+
+// `modelled` with friction.unmodelled_effects added: the plant's friction.
+JointFriction WithUnmodelledEffects(JointFriction modelled, const SimulationConfig& config) {
+  const std::string& list = config.friction_unmodelled_effects;
+  if (list.empty()) return modelled;
+  const std::string key = "friction.unmodelled_effects";
+  if (!modelled.enabled) {
+    throw std::invalid_argument(key + " '" + list + "' needs a plant with friction, while " +
+                                "friction.model is '" + config.friction_model + "'");
+  }
+  try {
+    std::vector<HiddenEffect> hidden;
+    for (const std::string& item : SplitText(list, ';')) hidden.push_back(ParseHiddenEffect(item));
+    modelled.model = WithHiddenEffects(modelled.model, hidden, CommandedSizes(config));
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(key + " '" + list + "': " + error.what());
+  }
+  return modelled;
+}
+
 }  // namespace
 
 void ResolveFriction(SimulationConfig* config) {
-  config->plant_friction = FrictionFrom(config->friction_model, *config);
+  const JointFriction modelled = FrictionFrom(config->friction_model, *config);
+  config->plant_friction = WithUnmodelledEffects(modelled, *config);
   const std::string& compensation = config->friction_compensation;
   config->compensation_friction = compensation == "model" || compensation == "on"
-                                      ? config->plant_friction
+                                      ? modelled
                                       : FrictionFrom(compensation, *config);
   config->friction_resolved = true;
 }

@@ -118,6 +118,16 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
   return scenarios;
 }
 
+namespace {
+
+// A gear-mesh ripple of the joint angle that the compensated model does not know: one
+// harmonic of 0.58 N*m, about 9 % of Table 2's Coulomb torque, every 20 mrad (5 Hz at the
+// reference's peak speed of 0.1 rad/s).
+constexpr const char* kUnmodelledRipple =
+    "position-ripple:harmonics=1,ripple_period=0.02,ripple_a1=0.5,ripple_b1=0.3";
+
+}  // namespace
+
 nlohmann::json DefaultScenariosJson(double duration) {
   RequireAbove("scenario duration", duration, 0.0);
   nlohmann::json list = nlohmann::json::array();
@@ -137,6 +147,11 @@ nlohmann::json DefaultScenariosJson(double duration) {
                    {{"plant", {{"payload", 1.0}}},
                     {"scenario", {{"duration", duration}, {"initial_angle", 0.03}}}}},
                   {"identified_compensation", nlohmann::json::object()}});
+  list.push_back({{"name", "1.0 kg, 30 mrad, unmodelled ripple"},
+                  {"set",
+                   {{"plant", {{"payload", 1.0}}},
+                    {"scenario", {{"duration", duration}, {"initial_angle", 0.03}}},
+                    {"friction", {{"unmodelled_effects", kUnmodelledRipple}}}}}});
   list.push_back({{"name", "1.0 kg, disturbance"},
                   {"set",
                    {{"plant", {{"payload", 1.0}}},

@@ -51,19 +51,31 @@ void CheckSyntheticColumns(const std::vector<std::string>& columns);
 // "sweep", "sinusoid", "segments", "reversals" and back; throws std::invalid_argument.
 SyntheticMotion::Kind ParseMotionKind(const std::string& name);
 
+// The sizes of a motion that the default effect sizes below scale to.
+struct MotionSizes {
+  double max_speed = 0.0;          // v_max [rad/s]
+  double position_span = 0.0;      // X [rad]
+  double max_acceleration = 0.0;   // a_max [rad/s^2]
+  double max_load = 0.0;           // m_max [kg]
+  double mean_temperature = 25.0;  // (T_start + T_end) / 2 [degC]
+};
+// The sizes of a whole motion (every payload's pass). Throws as GenerateMeasurements for
+// a bad motion.
+MotionSizes SizesOf(const SyntheticMotion& motion);
+
 // The model `base` (which may carry effects already) with `effects` added, each effect's
 // parameters set to a size a real drive would show, scaled to the base parameters of the
 // branch (Fc, Fs, sigma; the mean of both branches for a shared parameter, written with a
 // bar) and to the motion (peak speed v_max, position span X, peak acceleration a_max,
-// temperatures T_start, T_end, largest payload m_max):
+// mean temperature, largest payload m_max):
 //   stribeck-exponent  delta = 1 on both branches (Armstrong-Helouvry et al. report 0.5
 //                      to 2; the paper's 2 would hide the effect);
 //   quadratic-viscous  cq = 0.1 (Fc + sigma v_max) / v_max^2: at the peak speed the drag
-//                      adds a tenth of the branch's friction;
+//                      adds a tenth of the branch's friction (no default when v_max = 0);
 //   position-ripple    P = X / 10 (ten periods along the log; 2 pi / 50 when the motion
 //                      does not move), a_k = 0.05 Fc_bar / k and b_k = 0.03 Fc_bar / k:
 //                      a ripple of about 6 % of the Coulomb torque, falling with k;
-//   temperature        T0 = (T_start + T_end) / 2 unless the effect names its reference,
+//   temperature        T0 = the mean temperature unless the effect names its reference,
 //                      kc_temp = -0.002 Fc_bar and kv_temp = -0.01 sigma_bar per degC: the
 //                      viscous term falls by 1 % per degree as the oil thins;
 //   load-dependent     kc_load = 0.3 Fc_bar / m and ks_load = 0.3 Fs_bar / m per kg,
@@ -74,10 +86,11 @@ SyntheticMotion::Kind ParseMotionKind(const std::string& name);
 //                      bristles by a milliradian), sigma1 = sigma0 * 1e-3 s (a bristle time
 //                      constant of a millisecond).
 // Parameters of `base` keep their values. Throws std::invalid_argument for an effect
-// already in `base`, or as GenerateMeasurements for a bad motion.
+// already in `base`, or for a default the sizes cannot give (quadratic-viscous when
+// v_max = 0).
 ParameterizedModel WithDefaultEffects(const ParameterizedModel& base,
                                       const std::vector<Effect>& effects,
-                                      const SyntheticMotion& motion);
+                                      const MotionSizes& sizes);
 
 // An effect to hide in synthetic data, with values for some of its parameters, as
 // `frictune generate --effect` names it: "NAME[:key=value,...]", each key an option of
@@ -91,9 +104,9 @@ struct HiddenEffect {
 HiddenEffect ParseHiddenEffect(const std::string& specification);
 
 // WithDefaultEffects for the hidden effects, then each given value in place of its
-// default. Throws as WithDefaultEffects.
+// default. Throws as WithDefaultEffects for a default that is not replaced.
 ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
                                      const std::vector<HiddenEffect>& hidden,
-                                     const SyntheticMotion& motion);
+                                     const MotionSizes& sizes);
 
 }  // namespace frictune

@@ -42,9 +42,17 @@ struct SimulationConfig {
   // friction.model: "paper-table2", "none" or an identify JSON (its model and params,
   // effects included); the plant's.
   std::string friction_model = "paper-table2";
-  // friction.compensation: "model" or "on" (the plant's model), "off", or an identify
-  // JSON: the controller may compensate with another model than the plant's.
+  // friction.compensation: "model" or "on" (friction.model, without the unmodelled
+  // effects), "off", or an identify JSON: the controller may compensate with another
+  // model than the plant's.
   std::string friction_compensation = "model";
+  // friction.unmodelled_effects: effects the plant's friction has beyond friction.model
+  // and that "model" compensation leaves out, as `frictune generate --effect` names them
+  // and separated by ';', e.g. "position-ripple:harmonics=1,ripple_a1=0.5;stribeck-exponent".
+  // A parameter not given takes generate's default size (synthetic.h) for the commanded
+  // motion over the scenario (its peak speed, span and peak acceleration), the payload
+  // and friction.temperature, fixed when the friction is resolved. Empty: none.
+  std::string friction_unmodelled_effects;
   double zero_speed_band = 0.005;        // friction.zero_speed_band [rad/s], > 0
   double friction_temperature = 25.0;    // friction.temperature: the gearbox's [degC]
   // The two frictions resolved from the settings above (ResolveFriction), so that a run
@@ -82,9 +90,9 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
 // Applies "key=value", e.g. "plant.payload=1.5". Throws std::invalid_argument naming the
 // key for an unknown key or a value of the wrong type.
 void ApplyConfigOverride(const std::string& assignment, SimulationConfig* config);
-// Resolves friction.model and friction.compensation into the plant's and the
-// controller's friction models (reading a fit file once), and marks them resolved.
-// Throws std::invalid_argument naming the file or the bad value.
+// Resolves friction.model, friction.unmodelled_effects and friction.compensation into the
+// plant's and the controller's friction models (reading a fit file once), and marks them
+// resolved. Throws std::invalid_argument naming the file or the bad value.
 void ResolveFriction(SimulationConfig* config);
 
 // The settings as {section: {key: value}}.

@@ -60,8 +60,10 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
 //   payloads 0.5, 1.0 and 1.5 kg, each from the paper's start (x(0) = 0) and from a
 //   30 mrad initial error; 1.0 kg from 30 mrad with the controller compensating a fit
 //   identified from a noisy sweep (IdentifiedCompensation's defaults) instead of the
-//   plant's friction; 1.0 kg under a disturbance (a 2 N*m step at half the duration, a
-//   1 N*m 0.5 Hz sinusoid and 0.5 N*m band-limited noise). All weights 1.
+//   plant's friction; 1.0 kg from 30 mrad with a position ripple in the plant's friction
+//   that the compensation leaves out (friction.unmodelled_effects); 1.0 kg under a
+//   disturbance (a 2 N*m step at half the duration, a 1 N*m 0.5 Hz sinusoid and 0.5 N*m
+//   band-limited noise). All weights 1.
 nlohmann::json DefaultScenariosJson(double duration = 4.0);
 
 }  // namespace frictune
