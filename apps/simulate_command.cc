@@ -32,6 +32,13 @@ struct SimulateOptions {
   std::string csv_path;
 };
 
+// "0.00012 rad (t >= 5 s)", or why there is none.
+std::string SteadyError(const Metrics& m, double steady_start) {
+  const std::string start = Format("%g s", steady_start);
+  return m.steady_rms_error ? Format("%.6g rad", *m.steady_rms_error) + " (t >= " + start + ")"
+                            : "none: the run ends before t = " + start;
+}
+
 void PrintMetrics(const SimulationConfig& config, const SimulationResult& result) {
   const Metrics& m = result.metrics;
   std::cout << "controller " << config.controller << ", payload " << config.plant.payload
@@ -49,8 +56,7 @@ void PrintMetrics(const SimulationConfig& config, const SimulationResult& result
             << "  IAE                  " << Format("%.6g rad*s", m.iae) << '\n'
             << "  ISE                  " << Format("%.6g rad^2*s", m.ise) << '\n'
             << "  ITAE                 " << Format("%.6g rad*s^2", m.itae) << '\n'
-            << "  steady RMS error     " << Format("%.6g rad", m.steady_rms_error) << " (t >= "
-            << config.metrics.steady_start << " s)\n"
+            << "  steady RMS error     " << SteadyError(m, config.metrics.steady_start) << '\n'
             << "  max |current|        " << Format("%.4g A", m.max_abs_current) << " (limit "
             << config.control.current_limit << " A)\n"
             << "  chattering           " << Format("%.4g A/s", m.chattering) << '\n'

@@ -41,6 +41,11 @@ TEST(SimulateCli, WritesTheContractsJsonKeysAndTheTimeSeries) {
     EXPECT_TRUE(json["metrics"].contains(key)) << key;
   }
   EXPECT_EQ(json["config"]["plant"]["payload"], 1.5);
+  // A 2 s run ends before the steady window (t >= 5 s): no steady error, said so.
+  EXPECT_TRUE(json["metrics"]["steady_rms_error"].is_null());
+  EXPECT_NE(run.output.find("steady RMS error     none: the run ends before t = 5 s\n"),
+            std::string::npos)
+      << run.output;
   std::ifstream csv(csv_path);
   std::string header;
   std::getline(csv, header);

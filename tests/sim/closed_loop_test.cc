@@ -100,8 +100,8 @@ TEST(ClosedLoop, CompensationWithTheIdentifiedModelLowersTheSteadyError) {
   identified.friction_compensation = testing::SourcePath("data/fits/table2_n100_ga.json");
   SimulationConfig none = identified;
   none.friction_compensation = "off";
-  const double with = Simulate(identified).metrics.steady_rms_error;
-  const double without = Simulate(none).metrics.steady_rms_error;
+  const double with = Simulate(identified).metrics.steady_rms_error.value();
+  const double without = Simulate(none).metrics.steady_rms_error.value();
   EXPECT_LT(with, 0.5 * without) << with << " vs " << without;
 }
 

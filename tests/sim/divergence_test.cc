@@ -80,8 +80,8 @@ TEST(Divergence, EveryRunIsFiniteOrStopsSayingWhenItDiverged) {
     try {
       const SimulationResult result = Simulate(config);
       const Metrics& m = result.metrics;
-      for (double value : {m.iae, m.ise, m.itae, m.steady_rms_error, m.max_abs_current,
-                           m.chattering, m.final_uncertainty_estimate}) {
+      for (double value : {m.iae, m.ise, m.itae, m.steady_rms_error.value_or(0.0),
+                           m.max_abs_current, m.chattering, m.final_uncertainty_estimate}) {
         ASSERT_TRUE(std::isfinite(value)) << label;
       }
       if (m.convergence_time) {

@@ -32,6 +32,9 @@ TEST(Metrics, MatchHandComputedValues) {
   EXPECT_NEAR(m.iae, 0.01 * 0.9 + 0.5 * 0.01 * 0.1, 1e-12);
   EXPECT_NEAR(m.ise, 1e-4 * 0.9 + 0.5 * 1e-4 * 0.1, 1e-12);
   EXPECT_EQ(m.steady_rms_error, 0.0);
+  // A run that ends before the steady window has no steady error, rather than zero.
+  settings.steady_start = 5.0;
+  EXPECT_FALSE(ComputeMetrics(Steps(), settings).steady_rms_error.has_value());
   EXPECT_EQ(m.max_abs_current, 1.0);
   // Eight 2 A reversals (at samples 5, 10, ..., 40) in 4 s.
   EXPECT_NEAR(m.chattering, 8 * 2.0 / 4.0, 1e-12);

@@ -45,7 +45,7 @@ Metrics MetricsAccumulator::Result() const {
   Metrics metrics = metrics_;
   if (inside_) metrics.convergence_time = inside_since_;
   const double duration = previous_.time - start_time_;
-  metrics.steady_rms_error = steady_time_ > 0.0 ? std::sqrt(steady_sum_ / steady_time_) : 0.0;
+  if (steady_time_ > 0.0) metrics.steady_rms_error = std::sqrt(steady_sum_ / steady_time_);
   metrics.chattering = duration > 0.0 ? variation_ / duration : 0.0;
   metrics.final_uncertainty_estimate = previous_.uncertainty_estimate;
   return metrics;

@@ -110,7 +110,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
       {"iae", m.iae},
       {"ise", m.ise},
       {"itae", m.itae},
-      {"steady_rms_error", m.steady_rms_error},
+      {"steady_rms_error", m.steady_rms_error ? nlohmann::json(*m.steady_rms_error) : nullptr},
       {"max_abs_current", m.max_abs_current},
       {"chattering", m.chattering},
       {"final_uncertainty_estimate", m.final_uncertainty_estimate},

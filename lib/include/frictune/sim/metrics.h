@@ -22,7 +22,8 @@ struct Metrics {
   double iae = 0.0;              // integral of |e| [rad*s]
   double ise = 0.0;              // integral of e^2 [rad^2*s]
   double itae = 0.0;             // integral of t |e| [rad*s^2]
-  double steady_rms_error = 0.0; // RMS of e over t >= steady_start [rad]
+  // RMS of e over t >= steady_start; empty when the run ends before steady_start.
+  std::optional<double> steady_rms_error;  // [rad]
   double max_abs_current = 0.0;  // [A]
   double chattering = 0.0;       // total variation of the current per second [A/s]
   double final_uncertainty_estimate = 0.0;  // U-hat at the end [rad/s^2]
