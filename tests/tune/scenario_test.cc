@@ -40,7 +40,7 @@ TEST(TuneScenarios, TheDefaultsCoverPayloadsStartsModelErrorAndADisturbance) {
 }
 
 // The fit is as wrong as 0.5 N*m of noise on 20 samples leaves it: off the truth, but by
-// a fraction of the friction (Table 2's Coulomb levels are about 6-7 N*m).
+// a fraction of the friction (Table 2's is 6.0 to 7.5 N*m at these speeds).
 TEST(TuneScenarios, TheIdentifiedCompensationIsNearButNotTheTruth) {
   const JointFriction plant;
   const JointFriction fit = IdentifyCompensation(plant, IdentifiedCompensation{});

@@ -121,8 +121,8 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
 namespace {
 
 // A gear-mesh ripple of the joint angle that the compensated model does not know: one
-// harmonic of 0.58 N*m, about 9 % of Table 2's Coulomb torque, every 20 mrad (5 Hz at the
-// reference's peak speed of 0.1 rad/s).
+// harmonic of 0.58 N*m, about 9 % of Table 2's friction at the reference's speeds (6.2 to
+// 6.4 N*m at 0.1 rad/s), every 20 mrad (5 Hz at that peak speed).
 constexpr const char* kUnmodelledRipple =
     "position-ripple:harmonics=1,ripple_period=0.02,ripple_a1=0.5,ripple_b1=0.3";
 
