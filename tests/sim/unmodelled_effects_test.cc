@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "frictune/friction/stribeck.h"
 #include "frictune/sim/config.h"
@@ -48,7 +49,7 @@ TEST(UnmodelledEffects, ThePlantHasThemAndTheModelCompensationDoesNot) {
       EXPECT_EQ(config.compensation_friction.Torque(x, v), table2.Torque(x, v));
     }
   }
-  // "on" is "model"; a compensation by file or "off" is untouched by the setting.
+  // "on" is "model", without the effects; "off" stays off.
   SimulationConfig on = config;
   ApplyConfigOverride("friction.compensation=on", &on);
   ResolveFriction(&on);
@@ -123,8 +124,9 @@ TEST(UnmodelledEffects, BadSettingsAreNamed) {
             std::string::npos);
   EXPECT_EQ(message({key + "quadratic-viscous:cq_pos=0.1,cq_neg=0.2", "reference.kind=step"}),
             "accepted");
-  EXPECT_NE(message({key + "stribeck-exponent", "scenario.duration=0"}).find("scenario.duration"),
-            std::string::npos);
+  // A bad setting of the motion that sizes the effects is named by its own key.
+  EXPECT_EQ(message({key + "stribeck-exponent", "scenario.duration=0"}),
+            "scenario.duration must be > 0, while 0 was given");
 }
 
 // The closed loop feels the ripple that its compensation leaves out: it chatters more.

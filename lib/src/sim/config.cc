@@ -296,13 +296,21 @@ JointFriction WithUnmodelledEffects(JointFriction modelled, const SimulationConf
     throw std::invalid_argument(key + " '" + list + "' needs a plant with friction, while " +
                                 "friction.model is '" + config.friction_model + "'");
   }
-  try {
-    std::vector<HiddenEffect> hidden;
-    for (const std::string& item : SplitText(list, ';')) hidden.push_back(ParseHiddenEffect(item));
-    modelled.model = WithHiddenEffects(modelled.model, hidden, CommandedSizes(config));
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(key + " '" + list + "': " + error.what());
-  }
+  const auto naming_the_key = [&key, &list](const auto& step) {
+    try {
+      return step();
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(key + " '" + list + "': " + error.what());
+    }
+  };
+  const std::vector<HiddenEffect> hidden = naming_the_key([&list] {
+    std::vector<HiddenEffect> effects;
+    for (const std::string& item : SplitText(list, ';')) effects.push_back(ParseHiddenEffect(item));
+    return effects;
+  });
+  const MotionSizes sizes = CommandedSizes(config);  // its errors name their own keys
+  modelled.model =
+      naming_the_key([&] { return WithHiddenEffects(modelled.model, hidden, sizes); });
   return modelled;
 }
 
