@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "frictune/friction/model_json.h"
@@ -72,6 +73,41 @@ TEST(ModelResiduals, RowsGoToCeresInBlocksOf64WithoutALossAndOneByOneUnderOne) {
   EXPECT_EQ(chunked.jacobian.rows, by_row.jacobian.rows);
   EXPECT_EQ(chunked.jacobian.cols, by_row.jacobian.cols);
   EXPECT_EQ(chunked.jacobian.values, by_row.jacobian.values);
+}
+
+// A LuGre log at parameters where the positive branch has no Stribeck magnitude (Fc_pos =
+// Fs_pos = 0): the bristles' rate sigma0 |v| / g is infinite and the residuals are not
+// finite. The evaluation fails, as Ceres's own check would make it, but Ceres prints
+// nothing; at the paper's values the same problem evaluates.
+TEST(ModelResiduals, AnEvaluationThatIsNotFiniteFailsWithoutPrintingTheBlock) {
+  const FrictionModel model{ParseEffectList("lugre")};
+  Measurements log;
+  for (int i = 0; i < 50; ++i) {
+    log.speed.push_back(std::sin(0.2 * i + 0.1));
+    log.torque.push_back(7.0 * log.speed.back());
+    log.signals["time"].push_back(0.01 * i);
+  }
+  const ModelData data = PrepareModelData(log, model);
+  std::vector<double> params = PaperTable2Model().params;
+  params.push_back(1e4);  // sigma0
+  params.push_back(1.0);  // sigma1
+  const auto evaluate = [&](std::vector<double> p, std::string* printed) {
+    ceres::Problem problem(internal::ModelProblemOptions());
+    internal::AddModelResiduals(&model, &data, p.data(), nullptr, &problem);
+    double cost = 0.0;
+    std::vector<double> residuals;
+    ceres::CRSMatrix jacobian;
+    ::testing::internal::CaptureStderr();
+    const bool ok = problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &residuals, nullptr, &jacobian);
+    *printed = ::testing::internal::GetCapturedStderr();
+    return ok;
+  };
+  std::string printed;
+  EXPECT_TRUE(evaluate(params, &printed));
+  EXPECT_EQ(printed, "");
+  params[0] = params[1] = 0.0;
+  EXPECT_FALSE(evaluate(params, &printed));
+  EXPECT_EQ(printed, "");
 }
 
 }  // namespace

@@ -6,7 +6,9 @@ namespace frictune {
 
 struct ModelDerivatives::Impl {
   Impl(const FrictionModel& m, const ModelData& d)
-      : model(m), data(d), residuals(internal::MakeLogResiduals(&model, &data)) {}
+      : model(m),
+        data(d),
+        residuals(internal::MakeLogResiduals(&model, &data, internal::NonFinite::kKeep)) {}
   FrictionModel model;
   ModelData data;
   std::unique_ptr<ceres::CostFunction> residuals;  // every row's e_I

@@ -6,6 +6,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "frictune/friction/friction_model.h"
@@ -16,6 +17,20 @@ namespace frictune::internal {
 
 // Derivatives in passes of this many parameters.
 constexpr int kJetStride = 8;
+
+// Whether a residual and its derivatives are finite. Residuals that are not (LuGre's
+// bristle rate sigma0 |v| / g at a trial point where a branch's Stribeck magnitude g
+// vanishes) make the optimiser's evaluation fail: Ceres then shortens its step, as it does
+// on finding a non-finite value itself, but without printing the whole block.
+inline bool Finite(double value) { return std::isfinite(value); }
+template <typename Scalar, int N>
+bool Finite(const ceres::Jet<Scalar, N>& value) {
+  return std::isfinite(value.a) && value.v.allFinite();
+}
+template <typename T>
+bool AllFinite(const T* values, std::size_t count) {
+  return std::all_of(values, values + count, [](const T& v) { return Finite(v); });
+}
 
 // e_I of eq. (28) for rows begin .. begin + count - 1 of a static model, on the whole
 // parameter vector: Ceres differentiates FrictionModel::Torque itself, the function the
@@ -32,7 +47,7 @@ struct RowResiduals {
       residuals[i] =
           T(data->torque[begin + i]) - model->Torque(parameters[0], data->samples[begin + i]);
     }
-    return true;
+    return AllFinite(residuals, count);
   }
 };
 
@@ -42,21 +57,28 @@ struct RowResiduals {
 // rows rather than once per row.
 constexpr int kRowsPerBlock = 64;
 
+// What an evaluation of residuals that are not all finite gives: a failed evaluation (for
+// the optimiser), or the values as they are (for the derivatives, which flag each
+// parameter whose column is not finite).
+enum class NonFinite { kFail, kKeep };
+
 // e_I of every row, in order, for a dynamic model whose state runs along the rows.
 struct LogResiduals {
   const FrictionModel* model;
   const ModelData* data;
+  NonFinite non_finite;
 
   template <typename T>
   bool operator()(T const* const* parameters, T* residuals) const {
     ModelResiduals(*model, parameters[0], *data, residuals);
-    return true;
+    return non_finite == NonFinite::kKeep || AllFinite(residuals, data->size());
   }
 };
 
-inline ceres::CostFunction* MakeLogResiduals(const FrictionModel* model, const ModelData* data) {
+inline ceres::CostFunction* MakeLogResiduals(const FrictionModel* model, const ModelData* data,
+                                             NonFinite non_finite) {
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LogResiduals, kJetStride>(
-      new LogResiduals{model, data});
+      new LogResiduals{model, data, non_finite});
   cost->AddParameterBlock(model->ParameterCount());
   cost->SetNumResiduals(static_cast<int>(data->size()));
   return cost;
@@ -69,7 +91,7 @@ inline ceres::CostFunction* MakeLogResiduals(const FrictionModel* model, const M
 inline void AddModelResiduals(const FrictionModel* model, const ModelData* data, double* p,
                               ceres::LossFunction* loss, ceres::Problem* problem) {
   if (model->IsDynamic()) {
-    problem->AddResidualBlock(MakeLogResiduals(model, data), loss, p);
+    problem->AddResidualBlock(MakeLogResiduals(model, data, NonFinite::kFail), loss, p);
     return;
   }
   const std::size_t rows = loss ? 1 : kRowsPerBlock;
