@@ -32,15 +32,30 @@ PositionPeriodogram FindPositionPeriod(const std::vector<double>& positions,
     count[bin] += 1.0;
   }
   std::vector<double> binned(kBins * kPadding, 0.0);
-  double variance = 0.0;
   int filled = 0;
+  double sum_b = 0.0, sum_bb = 0.0, sum_m = 0.0, sum_bm = 0.0;
   for (int b = 0; b < kBins; ++b) {
     if (count[b] == 0.0) continue;
     binned[b] = sum[b] / count[b];
-    variance += binned[b] * binned[b];
     ++filled;
+    sum_b += b;
+    sum_bb += static_cast<double>(b) * b;
+    sum_m += binned[b];
+    sum_bm += b * binned[b];
   }
-  if (filled < 16 || variance == 0.0) return result;
+  if (filled < 16) return result;
+  // The binned means less their straight line in position: a trend (a torque that grows
+  // along the travel, or inertia on a sinusoid, where acceleration is proportional to
+  // position) is no ripple, and its leakage would hide the ripple's peak.
+  const double slope = (filled * sum_bm - sum_b * sum_m) / (filled * sum_bb - sum_b * sum_b);
+  const double intercept = (sum_m - slope * sum_b) / filled;
+  double variance = 0.0;
+  for (int b = 0; b < kBins; ++b) {
+    if (count[b] == 0.0) continue;
+    binned[b] -= intercept + slope * b;
+    variance += binned[b] * binned[b];
+  }
+  if (!(variance > 0.0)) return result;
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> spectrum;
   fft.fwd(spectrum, binned);
