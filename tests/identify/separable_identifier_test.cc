@@ -8,6 +8,7 @@
 
 #include "frictune/identify/ceres_identifier.h"
 #include "frictune/identify/model_derivatives.h"
+#include "../diagnose/hidden_effect_data.h"
 #include "test_problems.h"
 
 namespace frictune {
@@ -129,6 +130,28 @@ TEST(SeparableIdentifier, HonoursActiveBoundsExactlyAndBeatsEveryMultistartCeres
     from.start = &start;
     EXPECT_GE(ceres.Identify(from).cost, fit.cost * (1.0 - 1e-12)) << "run " << run;
   }
+}
+
+// Base + position-ripple + quadratic-viscous on the 1,000-row sinusoid log of the
+// diagnosis tests (cogging and drag hidden, noise 0.02 N*m, seed 9). The ripple period is
+// shared, so the two branches are one problem of three non-linear parameters, whose grid
+// (6 values to an axis) has its best cells in the basin of vs_pos = 1.32 rad/s, where
+// BOBYQA from them stops (J_e 0.495). The line searches from the best cell find vs_pos =
+// 0.373 (J_e 0.206), where Ceres from the true parameters ends too.
+TEST(SeparableIdentifier, FindsTheBasinTheGridStraddlesWhenARipplePeriodCouplesTheBranches) {
+  const ParameterizedModel truth = testing::Truth(
+      {ParseEffect("position-ripple"), ParseEffect("quadratic-viscous")},
+      {{"ripple_period", 0.4}, {"ripple_a1", 0.2}, {"ripple_b1", 0.1}, {"ripple_a2", 0.05}, {"ripple_b2", 0.05},
+       {"cq_pos", 0.1}, {"cq_neg", 0.05}});
+  const Measurements data = GenerateMeasurements(truth, testing::SinusoidLog(), 0.02, 9);
+  testing::OwnedProblem owned(data, truth.model);
+  const Fit fit = SeparableIdentifier({}).Identify(*owned);
+  IdentifyProblem from_truth = *owned;
+  from_truth.start = &truth.params;
+  const Fit local = CeresIdentifier({}).Identify(from_truth);
+  EXPECT_NEAR(local.cost, 0.206156, 1e-5);
+  EXPECT_LE(fit.cost, local.cost * (1.0 + 1e-6));
+  EXPECT_NEAR(fit.params[StribeckParameters::kVsPos], 0.373, 0.005);
 }
 
 TEST(SeparableIdentifier, LeavesABranchWithoutDataUnidentified) {

@@ -78,17 +78,19 @@ struct Projection {
   }
 };
 
-// Brent's method on the one non-linear parameter: a scan, then every local minimum.
-void MinimizeOne(Projection* projection, double lower, double upper,
-                 const SeparableIdentifier::Options& options) {
-  const int n = options.scan_points;
+// The profile along non-linear parameter d of u over [lower, upper], the others held: a
+// scan of `points` values, then Brent's method on every local minimum of the scan. Leaves
+// u[d] at the best value found and returns its J_e.
+double MinimizeAlong(Projection* projection, std::vector<double>* u, std::size_t d, double lower,
+                     double upper, int points, const SeparableIdentifier::Options& options) {
+  const int n = points;
   const double step = (upper - lower) / (n - 1);
+  auto profile = [projection, u, d](double x) {
+    (*u)[d] = x;
+    return projection->Profile(u->data());
+  };
   std::vector<double> scan(n);
-  for (int k = 0; k < n; ++k) {
-    const double u = lower + k * step;
-    scan[k] = projection->Profile(&u);
-  }
-  auto profile = [projection](double u) { return projection->Profile(&u); };
+  for (int k = 0; k < n; ++k) scan[k] = profile(lower + k * step);
   double best_u = lower;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
@@ -97,29 +99,50 @@ void MinimizeOne(Projection* projection, double lower, double upper,
     const bool left_higher = k == 0 || scan[k] < scan[k - 1];
     const bool right_higher = k == n - 1 || scan[k] <= scan[k + 1];
     if (!(left_higher && right_higher)) continue;
-    double u = lower + k * step;
+    double x = lower + k * step;
     double cost = scan[k];
     std::uintmax_t iterations = options.brent_iterations;
-    const auto [x, f] = boost::math::tools::brent_find_minima(
+    const auto [refined, f] = boost::math::tools::brent_find_minima(
         profile, lower + std::max(k - 1, 0) * step, lower + std::min(k + 1, n - 1) * step,
         std::numeric_limits<double>::digits / 2, iterations);
     if (f < cost) {
-      u = x;
+      x = refined;
       cost = f;
     }
     if (cost < best_cost) {
       best_cost = cost;
-      best_u = u;
+      best_u = x;
     }
   }
-  projection->Profile(&best_u);
+  (*u)[d] = best_u;
+  return best_cost;
+}
+
+// Brent's method on the one non-linear parameter: a scan, then every local minimum.
+void MinimizeOne(Projection* projection, double lower, double upper,
+                 const SeparableIdentifier::Options& options) {
+  std::vector<double> u = {lower};
+  MinimizeAlong(projection, &u, 0, lower, upper, options.scan_points, options);
+  projection->Profile(u.data());
 }
 
 double BobyqaProfile(unsigned, const double* u, double*, void* data) {
   return static_cast<Projection*>(data)->Profile(u);
 }
 
-// A grid over several non-linear parameters, then BOBYQA from the best grid points.
+// Line searches of the coordinate stage: points per scan, sweeps at most, and the grid
+// values to an axis below which they run (three or more parameters at 256 points).
+constexpr int kLinePoints = 32;
+constexpr int kSweeps = 4;
+constexpr int kCoarseAxis = 8;
+
+// A grid over several non-linear parameters; then, where it has fewer than kCoarseAxis
+// values to an axis, from its best point each parameter in turn searched across its whole
+// box (MinimizeAlong) with the others held, sweep after sweep until one lowers J_e by less
+// than a relative 1e-12; then BOBYQA from the best grid points (and that point). The line
+// searches find the basin where the parameters are nearly independent (each branch's
+// Stribeck speed beside a ripple period shared by both, which couples the branches into
+// one problem of three) though the grid's cells straddle it.
 void MinimizeSeveral(Projection* projection, const std::vector<double>& lower,
                      const std::vector<double>& upper,
                      const SeparableIdentifier::Options& options) {
@@ -141,9 +164,26 @@ void MinimizeSeveral(Projection* projection, const std::vector<double>& lower,
   const int starts = std::min<int>(options.polish_starts, static_cast<int>(grid.size()));
   std::partial_sort(grid.begin(), grid.begin() + starts, grid.end(),
                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> line = grid.front().second;
+  double line_cost = grid.front().first;
+  for (int sweep = 0; per_axis < kCoarseAxis && sweep < kSweeps; ++sweep) {
+    const double before = line_cost;
+    for (int d = 0; d < dims; ++d) {
+      const double held = line[d];
+      const double cost = MinimizeAlong(projection, &line, d, lower[d], upper[d], kLinePoints, options);
+      if (cost < line_cost) {
+        line_cost = cost;
+      } else {
+        line[d] = held;  // the scan's values missed the one it started from
+      }
+    }
+    if (!(line_cost < before * (1.0 - 1e-12))) break;
+  }
+  const bool searched = line != grid.front().second;
+  if (searched) grid.insert(grid.begin(), {line_cost, line});
   double best_cost = std::numeric_limits<double>::infinity();
   std::vector<double> best;
-  for (int s = 0; s < starts; ++s) {
+  for (int s = 0; s < starts + searched; ++s) {
     std::vector<double> x = grid[s].second;
     nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(dims));
     nlopt_set_lower_bounds(opt, lower.data());

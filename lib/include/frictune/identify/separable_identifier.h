@@ -19,8 +19,12 @@ namespace frictune {
 //   - one non-linear parameter (a branch of the base model): a scan of `scan_points`
 //     values across its box (log-spaced for a Stribeck speed) and Brent's method on every
 //     local minimum of the scan;
-//   - several: a grid of about `scan_points` points over their box and NLopt's BOBYQA
-//     from the best `polish_starts` grid points.
+//   - several: a grid of about `scan_points` points over their box; where it has fewer
+//     than 8 values to an axis (three or more parameters), from its best point sweeps of
+//     line searches, each parameter in turn scanned across its box (32 values) with
+//     Brent's method on every local minimum, the others held, until a sweep no longer
+//     lowers J_e (4 at most); then NLopt's BOBYQA from the best `polish_starts` grid
+//     points and from the line searches' point.
 // The two branches are solved apart when no parameter is shared (then J_e is the sum of
 // two independent problems); otherwise as one.
 //
@@ -33,7 +37,8 @@ class SeparableIdentifier : public Identifier {
   struct Options {
     int scan_points = 256;        // profile evaluations of the scan or grid, >= 3
     int brent_iterations = 100;   // per refined minimum, >= 1
-    int polish_starts = 4;        // BOBYQA runs from the best grid points, >= 1
+    int polish_starts = 4;        // BOBYQA runs from the best grid points (and one more
+                                  // from the line searches' point), >= 1
   };
 
   // Throws std::invalid_argument naming the bad setting and its value.
