@@ -5,7 +5,8 @@
 //     effect applicable, LuGre included), target < 10 s.
 // Both hide a position-independent effect (quadratic drag) so that the named effect's
 // residual tests run as well. A third, a 3,000-row log of speed reversals with LuGre
-// hidden, times the search for LuGre's basin when it is there to be found.
+// hidden, times the search for LuGre's basin when it is there to be found; a fourth, a
+// 1,000-row log with a ripple and a drag hidden, the fit of a candidate beside a partner.
 
 #include <benchmark/benchmark.h>
 
@@ -66,6 +67,19 @@ void BM_DiagnoseHiddenLugre3000(benchmark::State& state) {
   Run(state, data);
 }
 BENCHMARK(BM_DiagnoseHiddenLugre3000)->Unit(benchmark::kSecond)->Iterations(3);
+
+// Two effects hidden in the 1,000-row log of the diagnosis tests (cogging and churning
+// drag, CoggingAndDragOnALogAreFoundOneAfterTheOther): the ripple's structure is gone
+// only with the drag beside it, so the first step fits that pair besides the candidates.
+void BM_DiagnoseCoggingAndDrag1000(benchmark::State& state) {
+  const ParameterizedModel truth =
+      testing::Truth({ParseEffect("position-ripple"), ParseEffect("quadratic-viscous")},
+                     {{"ripple_period", 0.4}, {"ripple_a1", 0.2}, {"ripple_b1", 0.1}, {"ripple_a2", 0.05},
+                      {"ripple_b2", 0.05}, {"cq_pos", 0.1}, {"cq_neg", 0.05}});
+  const Measurements data = GenerateMeasurements(truth, testing::SinusoidLog(), 0.02, 9);
+  Run(state, data);
+}
+BENCHMARK(BM_DiagnoseCoggingAndDrag1000)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace
 }  // namespace frictune

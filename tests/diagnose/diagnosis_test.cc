@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +83,69 @@ TEST_F(LongDiagnosis, TwoHiddenEffectsAreFoundOneAfterTheOther) {
   EXPECT_FALSE(steps[2].missing_effect);
   EXPECT_TRUE(steps[2].model_after.Has(EffectKind::kQuadraticViscous));
   EXPECT_TRUE(steps[2].model_after.Has(EffectKind::kLoadDependent));
+}
+
+// The ripple of the log below: period 0.4 rad (eight over the 3.2 rad the sinusoid
+// sweeps), 0.2 and 0.05 N*m harmonics.
+const std::map<std::string, double> kRipple = {
+    {"ripple_period", 0.4}, {"ripple_a1", 0.2}, {"ripple_b1", 0.1}, {"ripple_a2", 0.05}, {"ripple_b2", 0.05}};
+
+const CandidateResult& CandidateNamed(const Diagnosis& d, const std::string& name) {
+  for (const CandidateResult& c : d.candidates) {
+    if (c.name == name) return c;
+  }
+  throw std::invalid_argument("no candidate " + name);
+}
+
+// Cogging and churning drag on a time-ordered log, where position, speed and time move
+// together: fitted alone, the ripple leaves the drag's bias in the position bins, so its
+// structure is gone only with the drag beside it (rule 4 beside a partner). The drag is
+// found in the next step, from the ripple's fit, and the two bring the RMS to the noise
+// (0.02 N*m; 15 % as for one effect). Seed 9 is one where the separable solver alone
+// fits the model with both effects in another basin (RMS 0.031 N*m): the last step starts
+// from the fit the step before found.
+TEST_F(LongDiagnosis, CoggingAndDragOnALogAreFoundOneAfterTheOther) {
+  std::map<std::string, double> values = kRipple;
+  values.insert({{"cq_pos", 0.1}, {"cq_neg", 0.05}});
+  const ParameterizedModel truth = Truth({ParseEffect("position-ripple"), ParseEffect("quadratic-viscous")}, values);
+  const Measurements data = GenerateMeasurements(truth, SinusoidLog(), 0.02, 9);
+  const std::vector<Diagnosis> steps = DiagnoseUntilComplete(data, FrictionModel(), DiagnoseOptions{});
+  ASSERT_EQ(steps.size(), 3u);
+  ASSERT_TRUE(steps[0].missing_effect);
+  EXPECT_EQ(*steps[0].missing_effect, "position-ripple");
+  const CandidateResult& ripple = CandidateNamed(steps[0], "position-ripple");
+  EXPECT_FALSE(*ripple.targets_cleared);
+  EXPECT_EQ(ripple.cleared_with, "quadratic-viscous");
+  ASSERT_EQ(steps[0].notes.size(), 1u);
+  EXPECT_NE(steps[0].notes[0].find("quadratic-viscous may be missing too"), std::string::npos) << steps[0].notes[0];
+  ASSERT_TRUE(steps[1].missing_effect);
+  EXPECT_EQ(*steps[1].missing_effect, "quadratic-viscous");
+  EXPECT_FALSE(steps[2].missing_effect);
+  EXPECT_NEAR(steps[2].current.rms, 0.02, 0.003);
+  EXPECT_FALSE(steps[2].remaining_structure);
+}
+
+// Inertia and cogging on a sinusoid, whose acceleration is proportional to position: the
+// base model's residual is mostly a straight line in position, which the periodogram
+// removes before it looks for the ripple's period (0.4 rad, found within 2 %). Inertia,
+// whose acceleration bins hold the ripple, is named beside it, then the ripple.
+TEST_F(LongDiagnosis, InertiaAndCoggingOnASinusoidAreFoundOneAfterTheOther) {
+  std::map<std::string, double> values = kRipple;
+  values.insert({"inertia", 0.3});
+  const ParameterizedModel truth = Truth({ParseEffect("position-ripple"), ParseEffect("inertia")}, values);
+  const Measurements data = GenerateMeasurements(truth, SinusoidLog(), 0.02, 8);
+  const std::vector<Diagnosis> steps = DiagnoseUntilComplete(data, FrictionModel(), DiagnoseOptions{});
+  const SignalStructure* period = steps[0].structure.Find("position_period");
+  ASSERT_NE(period, nullptr);
+  EXPECT_NEAR(period->period, 0.4, 0.008);
+  ASSERT_EQ(steps.size(), 3u);
+  ASSERT_TRUE(steps[0].missing_effect);
+  EXPECT_EQ(*steps[0].missing_effect, "inertia");
+  EXPECT_EQ(CandidateNamed(steps[0], "inertia").cleared_with, "position-ripple");
+  ASSERT_TRUE(steps[1].missing_effect);
+  EXPECT_EQ(*steps[1].missing_effect, "position-ripple");
+  EXPECT_NEAR(steps[2].current.rms, 0.02, 0.003);
+  EXPECT_FALSE(steps[2].remaining_structure);
 }
 
 TEST_F(LongDiagnosis, ADriftInTimeIsStructureNoEffectExplains) {

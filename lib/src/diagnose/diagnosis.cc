@@ -109,12 +109,14 @@ ModelScore ScoreWithLugre(const ModelData& data, const FrictionModel& model, con
   return score;
 }
 
-// Fits the current model. Where the separable solver does not apply (LuGre) the fit
-// starts from the exact fit of the model without it (ScoreWithLugre).
+// Fits the current model, by the separable solver and, given a `start` (a fit of this
+// model already found), Ceres from there, keeping the lower J_e. Where the separable
+// solver does not apply (LuGre) the fit starts from the exact fit of the model without it
+// (ScoreWithLugre).
 ModelScore ScoreCurrent(const ModelData& data, const FrictionModel& model, const DataScale& scale,
-                        const CrossValidationFolds& folds) {
+                        const CrossValidationFolds& folds, const std::vector<double>* start) {
   if (SeparableInapplicability(model).empty()) {
-    return ScoreModel(data, model, DefaultBounds(model, scale), nullptr, folds);
+    return ScoreModel(data, model, DefaultBounds(model, scale), start, folds);
   }
   std::vector<Effect> static_effects;
   for (const Effect& e : model.effects()) {
@@ -154,6 +156,42 @@ double RmsOf(const std::vector<double>& residuals, const std::vector<std::size_t
 
 std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
 
+// Where one of `targets` is significant in `structure` ("" when none is).
+std::string RemainingTarget(const ResidualStructure& structure, const std::vector<std::string>& targets) {
+  std::string remaining;
+  for (const std::string& key : targets) {
+    const SignalStructure* s = structure.Find(key);
+    if (s && s->significant) remaining = s->where;
+  }
+  return remaining;
+}
+
+// The verdict of a candidate that meets rules 1-3, up to its structure.
+std::string Qualifies(const CandidateResult& c) {
+  return "held-out RMS falls by " + Percent(c.held_out_gain) + " and BIC by " + FormatNumber(c.delta_bic) +
+         "; parameters identified";
+}
+
+// Rule 4 beside a partner: whether the structure `c` targets is gone from the residuals
+// of the current model with both `c` and `partner` added, the pair's BIC lower by
+// bic_margin than each of theirs alone. The pair starts from both candidates' fits.
+bool ClearedBeside(const Measurements& data, const FrictionModel& current, const DataScale& scale,
+                   const CandidateResult& c, const CandidateResult& partner, const DiagnoseOptions& options) {
+  FrictionModel pair = current.With(c.effect).With(partner.effect);
+  pair.AdaptTo(scale);
+  ModelScore score;
+  try {
+    const ModelData pair_data = PrepareModelData(data, pair);
+    const ParameterBounds bounds = DefaultBounds(pair, scale);
+    const std::vector<double> start = SeededStart(pair, scale, bounds, c.score.fit, &partner.score.fit);
+    score = ScoreInSample(pair_data, pair, bounds, &start);
+  } catch (const std::invalid_argument&) {
+    return false;  // the two do not fit together on these data: no partner
+  }
+  if (std::min(partner.score.bic, c.score.bic) - score.bic < options.bic_margin) return false;
+  return RemainingTarget(AnalyseResiduals(data, score.residuals, options.structure), c.targets).empty();
+}
+
 // "falls by X" or, for a negative fall, "rises by -X": a verdict never asks its reader to
 // read a negative fall.
 template <typename Format>
@@ -191,7 +229,8 @@ Measurements WithAcceleration(const Measurements& data) {
   return result;
 }
 
-Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const DiagnoseOptions& options) {
+Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const DiagnoseOptions& options,
+                   const std::vector<double>* start) {
   options.Validate();
   const Measurements data = WithAcceleration(raw);
   Diagnosis result;
@@ -204,7 +243,7 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
   const ModelData prepared = PrepareModelData(data, current);
   const CrossValidationFolds folds = MakeFolds(prepared, options.folds);
   result.folds_scheme = folds.scheme;
-  result.current = ScoreCurrent(prepared, current, scale, folds);
+  result.current = ScoreCurrent(prepared, current, scale, folds, start);
   result.structure = AnalyseResiduals(data, result.current.residuals, options.structure);
 
   const ApplicableEffects applicable = EffectsApplicableTo(data);
@@ -259,15 +298,10 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
       c.verdict = why;
     } else {
       c.structure = AnalyseResiduals(data, c.score.residuals, options.structure);
-      std::string remaining;
-      for (const std::string& key : c.targets) {
-        const SignalStructure* s = c.structure->Find(key);
-        if (s && s->significant) remaining = s->where;
-      }
+      const std::string remaining = RemainingTarget(*c.structure, c.targets);
       c.targets_cleared = remaining.empty();
       c.qualifies = remaining.empty();
-      c.verdict = c.qualifies ? "held-out RMS falls by " + Percent(c.held_out_gain) + " and BIC by " +
-                                    FormatNumber(c.delta_bic) + "; parameters identified; its structure is gone"
+      c.verdict = c.qualifies ? Qualifies(c) + "; its structure is gone"
                               : "the structure it targets remains: " + remaining;
     }
     result.candidates.push_back(std::move(c));
@@ -276,6 +310,25 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
                    [](const CandidateResult& a, const CandidateResult& b) {
                      return a.score.held_out_rms < b.score.held_out_rms;
                    });
+  // Rule 4 beside a partner. On a time-ordered log position, acceleration, temperature
+  // and time move with speed, so the structure that a second missing effect leaves shows
+  // against the first one's signal. A candidate that meets rules 1-3 and whose targeted
+  // structure is gone once one other candidate is fitted beside it, each of the two
+  // lowering BIC by bic_margin against the other alone, qualifies too; the partner is
+  // tried in the next step, from the model with this one added. Candidates are taken best
+  // first up to the first that qualifies, the only one that can be named.
+  for (CandidateResult& c : result.candidates) {
+    if (c.qualifies) break;
+    if (!c.targets_cleared) continue;  // rules 1-3 do not hold
+    for (const CandidateResult& partner : result.candidates) {
+      if (&partner == &c || !ClearedBeside(data, current, scale, c, partner, options)) continue;
+      c.cleared_with = partner.name;
+      c.qualifies = true;
+      c.verdict = Qualifies(c) + "; its structure is gone with " + partner.name + " beside it";
+      break;
+    }
+    if (c.qualifies) break;
+  }
 
   const auto best = std::find_if(result.candidates.begin(), result.candidates.end(),
                                  [](const CandidateResult& c) { return c.qualifies; });
@@ -319,6 +372,12 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
     if (result.indistinguishable.empty()) {
       result.missing_effect = best->name;
       result.model_after = best->score.fit.model;
+      if (best->cleared_with) {
+        result.notes.push_back(best->name + "'s structure is gone only with " + *best->cleared_with +
+                               " beside it: " + *best->cleared_with + " may be missing too; a diagnosis of " +
+                               result.model_after.Description() + " tests it");
+      }
+      result.params_after = best->score.fit.params;
       result.rms_after = best->score.rms;
       result.held_out_rms_after = best->score.held_out_rms;
       result.structure_after = *best->structure;
@@ -342,11 +401,13 @@ std::vector<Diagnosis> DiagnoseUntilComplete(const Measurements& data, const Fri
                                              const std::function<void(const Diagnosis&)>& step) {
   std::vector<Diagnosis> steps;
   FrictionModel current = model;
+  std::vector<double> start;  // the fit of `current` that the step before found
   while (true) {
-    steps.push_back(Diagnose(data, current, options));
+    steps.push_back(Diagnose(data, current, options, start.empty() ? nullptr : &start));
     if (step) step(steps.back());
     if (!steps.back().missing_effect) break;
     current = steps.back().model_after;
+    start = steps.back().params_after;
   }
   return steps;
 }

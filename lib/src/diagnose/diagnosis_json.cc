@@ -92,6 +92,7 @@ nlohmann::json DiagnosisToJson(const Diagnosis& d) {
     j["identified"] = c.identified;
     j["targets"] = c.targets;
     j["targets_cleared"] = c.targets_cleared ? nlohmann::json(*c.targets_cleared) : nlohmann::json();
+    j["cleared_with"] = c.cleared_with ? nlohmann::json(*c.cleared_with) : nlohmann::json();
     j["qualifies"] = c.qualifies;
     j["verdict"] = c.verdict;
     if (c.structure) j["structure"] = StructureToJson(*c.structure);

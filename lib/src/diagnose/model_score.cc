@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "frictune/identify/ceres_identifier.h"
 #include "frictune/identify/objective.h"
@@ -16,8 +18,8 @@ constexpr std::size_t kExactRows = 3000;
 
 }  // namespace
 
-ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
-                      const std::vector<double>* start, const CrossValidationFolds& folds) {
+ModelScore ScoreInSample(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
+                         const std::vector<double>* start) {
   IdentifyProblem problem;
   problem.data = &data;
   problem.model = model;
@@ -76,21 +78,35 @@ ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const P
   const double fit_term = n * std::log(sse / n);
   score.aicc = fit_term + 2.0 * k + (n - k - 1.0 > 0.0 ? 2.0 * k * (k + 1.0) / (n - k - 1.0) : INFINITY);
   score.bic = fit_term + k * std::log(n);
+  return score;
+}
+
+ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
+                      const std::vector<double>* start, const CrossValidationFolds& folds) {
+  ModelScore score = ScoreInSample(data, model, bounds, start);
   score.held_out_rms = HeldOutRms(data, model, bounds, score.fit.params, folds);
   return score;
 }
 
 std::vector<double> SeededStart(const FrictionModel& model, const DataScale& scale,
-                                const ParameterBounds& bounds, const Fit& from) {
+                                const ParameterBounds& bounds, const Fit& from, const Fit* also) {
   const ParameterLayout layout = model.Layout(scale);
-  const std::vector<std::string> names = from.model.ParameterNames();
+  // The value of the parameter `name` in `fit`, if it has one.
+  const auto value_in = [](const Fit* fit, const std::string& name) -> std::optional<double> {
+    if (!fit) return std::nullopt;
+    const std::vector<std::string> names = fit->model.ParameterNames();
+    const auto found = std::find(names.begin(), names.end(), name);
+    if (found == names.end()) return std::nullopt;
+    return fit->params[found - names.begin()];
+  };
   std::vector<double> start(layout.size());
   for (int i = 0; i < layout.size(); ++i) {
     const ParameterSpec& spec = layout[i];
-    const auto found = std::find(names.begin(), names.end(), spec.name);
     double value;
-    if (found != names.end()) {
-      value = from.params[found - names.begin()];
+    if (const std::optional<double> fitted = value_in(&from, spec.name)) {
+      value = *fitted;
+    } else if (const std::optional<double> other = value_in(also, spec.name)) {
+      value = *other;
     } else if (std::isfinite(spec.initial)) {
       value = spec.initial;
     } else if (spec.scale == SearchScale::kLog) {

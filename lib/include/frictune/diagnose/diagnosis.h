@@ -41,6 +41,9 @@ struct CandidateResult {
   // is then run), otherwise not evaluated.
   std::optional<bool> targets_cleared;
   std::optional<ResidualStructure> structure;  // its residuals' structure, when tested
+  // When its targeted structure remains in its own residuals but is gone with another
+  // candidate fitted beside it (rule 4 beside a partner): that candidate's name.
+  std::optional<std::string> cleared_with;
   bool qualifies = false;      // rules 1-4 hold
   std::string verdict;         // why it does or does not qualify, in words
 };
@@ -59,6 +62,7 @@ struct Diagnosis {
   // then missing_effect is null.
   std::vector<std::string> indistinguishable;
   FrictionModel model_after;                // the current model, plus missing_effect
+  std::vector<double> params_after;         // its fit, when missing_effect is named
   double rms_after = 0.0, held_out_rms_after = 0.0;
   ResidualStructure structure_after;        // residual structure of model_after
   // The RMS residual in each region where the current model's bias is largest (a
@@ -83,17 +87,23 @@ struct Diagnosis {
 //   3. its parameters are identified: none flagged by the fit's uncertainty (other than
 //      for a branch without data), and at least one whose 95 % interval excludes its
 //      no-effect value (0 for a coefficient, 2 for a Stribeck exponent);
-//   4. the residual structure it targets (its signal) is no longer significant.
+//   4. the residual structure it targets (its signal) is no longer significant, in its
+//      own residuals or in those of the model with one other candidate beside it, against
+//      which it still lowers BIC by bic_margin (cleared_with names that candidate).
 // The best qualifying candidate by held-out RMS is named unless another that meets 1-3 is
 // within bic_margin of its BIC, or another predicts the held-out rows better by more
 // than held_out_margin (then both are reported indistinguishable), or its signal moves
 // monotonically with time (then it is indistinguishable from a drift in time).
+// A `start` (may be null) is a fit of `model` already found, the step before's
+// params_after: Ceres refines from it beside the separable solver, whose coarse grid over
+// several non-linear parameters can stop in another basin, and the lower J_e is kept.
 // Throws DataError for too little data to cross-validate or a bad column, and
 // std::invalid_argument for bad options.
-Diagnosis Diagnose(const Measurements& data, const FrictionModel& model, const DiagnoseOptions& options);
+Diagnosis Diagnose(const Measurements& data, const FrictionModel& model, const DiagnoseOptions& options,
+                   const std::vector<double>* start = nullptr);
 
-// Diagnoses, adds the missing effect and diagnoses again, until nothing is missing or
-// every effect is in the model. Each step's diagnosis is given to `step` (may be empty)
+// Diagnoses, adds the missing effect and diagnoses again from its fit, until nothing is
+// missing or every effect is in the model. Each step's diagnosis is given to `step` (may be empty)
 // as it completes and returned in order.
 std::vector<Diagnosis> DiagnoseUntilComplete(const Measurements& data, const FrictionModel& model,
                                              const DiagnoseOptions& options,

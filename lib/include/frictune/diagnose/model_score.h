@@ -27,20 +27,26 @@ struct ModelScore {
   std::vector<double> residuals;  // per row, in-sample
 };
 
-// Fits `model` to `data` and scores it. Where the separable solver applies
+// Fits `model` to `data` and scores it in sample: RMS, residuals and information
+// criteria, without the held-out RMS (left 0). Where the separable solver applies
 // (SeparableInapplicability empty) it gives the fit on up to 3,000 rows; with a `start`
 // (the current model's fit extended by the new effect's neutral values, SeededStart)
 // Ceres also runs from there and the fit of lower J_e is kept. On more rows the
 // separable solver fits every k-th row (3,000 in all) and Ceres refines on every row from
 // that or `start`, whichever has the lower J_e. Without the separable solver (LuGre)
 // Ceres starts from `start`, or from its own data-derived guess.
+ModelScore ScoreInSample(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
+                         const std::vector<double>* start);
+
+// ScoreInSample and the held-out RMS over `folds`.
 ModelScore ScoreModel(const ModelData& data, const FrictionModel& model, const ParameterBounds& bounds,
                       const std::vector<double>* start, const CrossValidationFolds& folds);
 
-// A start point for `model` from a fit of a model with fewer effects: the parameters they
-// share by name keep the fit's values, the others start at their spec's initial value
-// (or the middle of the box), inside `bounds`.
+// A start point for `model` from fits of models with fewer effects: the parameters it
+// shares by name with `from` keep that fit's values, then those it shares with `also`
+// (may be null); the others start at their spec's initial value (or the middle of the
+// box), inside `bounds`.
 std::vector<double> SeededStart(const FrictionModel& model, const DataScale& scale,
-                                const ParameterBounds& bounds, const Fit& from);
+                                const ParameterBounds& bounds, const Fit& from, const Fit* also = nullptr);
 
 }  // namespace frictune
