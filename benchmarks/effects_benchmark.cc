@@ -9,10 +9,10 @@
 
 #include <string>
 
-#include "frictune/data/csv_reader.h"
 #include "frictune/identify/model_data.h"
 #include "frictune/identify/objective.h"
 #include "frictune/identify/pipeline.h"
+#include "table2_sweep.h"
 
 namespace frictune {
 namespace {
@@ -23,8 +23,7 @@ namespace {
 // columns make every model evaluable, so the timings compare like with like.
 const Measurements& Table2WithColumns() {
   static const Measurements data = [] {
-    Measurements sweep = ReadMeasurementsCsv(
-        std::string(FRICTUNE_SOURCE_DIR) + "/data/table2_n100.csv", Drive{}, nullptr);
+    Measurements sweep = Table2Sweep();
     const std::size_t n = sweep.size();
     double position = 0.0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -19,12 +19,11 @@
 #include <random>
 #include <vector>
 
-#include "frictune/data/csv_reader.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/genetic_identifier.h"
-#include "frictune/identify/model_data.h"
 #include "frictune/identify/objective.h"
 #include "genetic_operators.h"
+#include "table2_sweep.h"
 
 #ifdef FRICTUNE_HAVE_PAGMO
 #include <pagmo/algorithms/sga.hpp>
@@ -38,17 +37,6 @@ namespace {
 constexpr int kPopulation = 300;     // M, paper section 3.3
 constexpr int kGenerations = 10000;  // T
 constexpr double kGlobalBasin = 0.1;
-
-const Measurements& Table2Sweep() {
-  static const Measurements data = ReadMeasurementsCsv(
-      std::string(FRICTUNE_SOURCE_DIR) + "/data/table2_n100.csv", Drive{}, nullptr);
-  return data;
-}
-
-const ModelData& Table2Data() {
-  static const ModelData data = PrepareModelData(Table2Sweep(), FrictionModel());
-  return data;
-}
 
 const ParameterBounds& Table2Bounds() {
   static const ParameterBounds bounds = DefaultBounds(FrictionModel(), ScaleOf(Table2Sweep()));

@@ -6,27 +6,16 @@
 
 #include <string>
 
-#include "frictune/data/csv_reader.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/ceres_identifier.h"
 #include "frictune/identify/genetic_identifier.h"
 #include "frictune/identify/nlopt_identifier.h"
 #include "frictune/identify/separable_identifier.h"
 #include "frictune/identify/uncertainty.h"
+#include "table2_sweep.h"
 
 namespace frictune {
 namespace {
-
-const Measurements& Table2Sweep() {
-  static const Measurements data = ReadMeasurementsCsv(
-      std::string(FRICTUNE_SOURCE_DIR) + "/data/table2_n100.csv", Drive{}, nullptr);
-  return data;
-}
-
-const ModelData& Table2Data() {
-  static const ModelData data = PrepareModelData(Table2Sweep(), FrictionModel());
-  return data;
-}
 
 IdentifyProblem DefaultProblem() {
   IdentifyProblem problem;
