@@ -1,8 +1,10 @@
 // The genetic-algorithm identifier on the 100-sample Table 2 sweep, on 1 and 2 threads
 // and the default, beside the floor of the same number of bare cost evaluations, the
 // GA on the base model written out by hand (and all three interleaved run by run,
-// BM_GaInterleaved), the GA's breeding alone against that floor (BM_BreedingAlone), one
-// thread against two interleaved (BM_GaScaling) and pagmo2's sga on the same problem.
+// BM_GaInterleaved), the GA against its floor on sweeps of 30 to 1,000 rows
+// (BM_GaAgainstFloorBySize), the GA's breeding alone against that floor
+// (BM_BreedingAlone), one thread against two interleaved (BM_GaScaling) and pagmo2's sga
+// on the same problem.
 //
 //   build/benchmarks/genetic_identify_benchmark --benchmark_counters_tabular=true
 //
@@ -15,10 +17,14 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <vector>
 
+#include "frictune/friction/model_json.h"
+#include "frictune/friction/synthetic.h"
 #include "frictune/identify/bounds.h"
 #include "frictune/identify/genetic_identifier.h"
 #include "frictune/identify/objective.h"
@@ -38,34 +44,38 @@ constexpr int kPopulation = 300;     // M, paper section 3.3
 constexpr int kGenerations = 10000;  // T
 constexpr double kGlobalBasin = 0.1;
 
-const ParameterBounds& Table2Bounds() {
-  static const ParameterBounds bounds = DefaultBounds(FrictionModel(), ScaleOf(Table2Sweep()));
-  return bounds;
-}
-
-const ModelObjective& Table2Objective() {
-  static const ModelObjective objective(FrictionModel(), Table2Data());
-  return objective;
-}
-
-// A population's worth of parameter vectors drawn uniformly in the default bounds.
-std::vector<std::vector<double>> RandomPoints(int count) {
-  const ParameterBounds& bounds = Table2Bounds();
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<std::vector<double>> points(count, std::vector<double>(StribeckParameters::kSize));
-  for (auto& p : points) {
-    for (int i = 0; i < StribeckParameters::kSize; ++i) {
-      p[i] = bounds.lower[i] + unit(rng) * (bounds.upper[i] - bounds.lower[i]);
+// A sweep the GA runs on: the rows prepared for the base model, the default search box,
+// J_e, and a population's worth of points drawn uniformly in the box, at which the floor
+// evaluates J_e.
+struct GaSweep {
+  explicit GaSweep(const Measurements& sweep)
+      : data(PrepareModelData(sweep, FrictionModel())),
+        bounds(DefaultBounds(FrictionModel(), ScaleOf(sweep))),
+        objective(FrictionModel(), data) {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    points.assign(kPopulation, std::vector<double>(StribeckParameters::kSize));
+    for (auto& p : points) {
+      for (int i = 0; i < StribeckParameters::kSize; ++i) {
+        p[i] = bounds.lower[i] + unit(rng) * (bounds.upper[i] - bounds.lower[i]);
+      }
     }
   }
-  return points;
+  ModelData data;
+  ParameterBounds bounds;
+  ModelObjective objective;
+  std::vector<std::vector<double>> points;
+};
+
+const GaSweep& Table2() {
+  static const GaSweep sweep(Table2Sweep());
+  return sweep;
 }
 
 // items_per_second: samples per second (1e9 / items_per_second = ns per sample).
 void BM_StribeckCost(benchmark::State& state) {
-  const ModelObjective& objective = Table2Objective();
-  const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
+  const ModelObjective& objective = Table2().objective;
+  const std::vector<std::vector<double>>& points = Table2().points;
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(objective.Cost(points[i].data()));
@@ -80,14 +90,14 @@ BENCHMARK(BM_StribeckCost);
 // steps). Both M = 300, T = 10,000.
 enum Variant : int { kFrictune = 0, kPaper = 1 };
 
-Fit RunGa(Variant variant, int threads, std::uint64_t seed) {
+Fit RunGa(Variant variant, int threads, std::uint64_t seed, const GaSweep& sweep = Table2()) {
   GeneticAlgorithm::Options options =
       variant == kPaper ? GeneticAlgorithm::Paper() : GeneticAlgorithm::Options{};
   options.threads = threads;
   options.seed = seed;
   IdentifyProblem problem;
-  problem.data = &Table2Data();
-  problem.bounds = Table2Bounds();
+  problem.data = &sweep.data;
+  problem.bounds = sweep.bounds;
   const auto scales = variant == kPaper ? GeneticIdentifier::SearchScales::kLinear
                                         : GeneticIdentifier::SearchScales::kLayout;
   return GeneticIdentifier(options, scales).Identify(problem);
@@ -95,14 +105,12 @@ Fit RunGa(Variant variant, int threads, std::uint64_t seed) {
 
 constexpr int kSeeds = 10;  // seeds 1-10, one per iteration
 
-// J_e at `evaluations` points, a population's worth of random ones in turn: the bare
-// cost of that many evaluations.
-double BareCosts(std::int64_t evaluations) {
-  const ModelObjective& objective = Table2Objective();
-  static const std::vector<std::vector<double>> points = RandomPoints(kPopulation);
+// J_e of `sweep` at `evaluations` points, its population's worth of random ones in turn:
+// the bare cost of that many evaluations.
+double BareCosts(std::int64_t evaluations, const GaSweep& sweep = Table2()) {
   double sum = 0.0;
   for (std::int64_t i = 0; i < evaluations; ++i) {
-    sum += objective.Cost(points[i % kPopulation].data());
+    sum += sweep.objective.Cost(sweep.points[i % kPopulation].data());
   }
   return sum;
 }
@@ -159,10 +167,10 @@ BENCHMARK(BM_Ga)->ArgNames({"paper", "threads"})
 // composable model: the vectorised branch terms called directly, ln vs decoded inline.
 // BM_Ga/paper:0/threads:1 over this is what the model's layout and dispatch cost the GA.
 BoxProblem BasePathBox() {
-  const ModelObjective& objective = Table2Objective();
+  const ModelObjective& objective = Table2().objective;
   BoxProblem box;
-  box.lower = Table2Bounds().lower;
-  box.upper = Table2Bounds().upper;
+  box.lower = Table2().bounds.lower;
+  box.upper = Table2().bounds.upper;
   for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
     box.lower[i] = std::log(box.lower[i]);
     box.upper[i] = std::log(box.upper[i]);
@@ -255,6 +263,56 @@ void BM_GaInterleaved(benchmark::State& state) {
 }
 BENCHMARK(BM_GaInterleaved)->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(kSeeds);
+
+// A sweep of `samples` rows laid out as data/table2_n100.csv: the paper's Table 2 friction
+// at samples / 2 log-spaced speeds in [0.02, 5] rad/s and their negatives, with 0.02 N*m
+// of torque noise (seed 1).
+const GaSweep& SweepOfSize(int samples) {
+  static std::map<int, std::unique_ptr<GaSweep>> sweeps;
+  std::unique_ptr<GaSweep>& sweep = sweeps[samples];
+  if (!sweep) {
+    SyntheticMotion motion;
+    const int speeds = samples / 2;
+    for (int k = 0; k < speeds; ++k) {
+      const double v = 0.02 * std::pow(250.0, k / (speeds - 1.0));
+      motion.speeds.push_back(v);
+      motion.speeds.push_back(-v);
+    }
+    sweep = std::make_unique<GaSweep>(GenerateMeasurements(PaperTable2Model(), motion, 0.02, 1));
+  }
+  return *sweep;
+}
+
+// The GA on one thread against the floor of its evaluations, interleaved seed by seed as
+// in BM_GaInterleaved, on sweeps of 30 to 1,000 rows (seeds 1-5). The GA's own work
+// (breeding, decoding, bookkeeping) is the same for any sweep, while an evaluation's
+// cost grows with the rows, so ga/floor says how much the GA adds to its evaluations on a
+// sweep of that size. Time is the GA's; counters per run in ms.
+void BM_GaAgainstFloorBySize(benchmark::State& state) {
+  const GaSweep& sweep = SweepOfSize(static_cast<int>(state.range(0)));
+  Times ga, floor;
+  double evaluations = 0.0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const Times start = Times::Now();
+    const Fit fit = RunGa(kFrictune, 1, seed++, sweep);
+    const Times ga_end = Times::Now();
+    benchmark::DoNotOptimize(BareCosts(fit.evaluations, sweep));
+    const Times floor_end = Times::Now();
+    ga += ga_end - start;
+    floor += floor_end - ga_end;
+    evaluations += static_cast<double>(fit.evaluations);
+    state.SetIterationTime((ga_end - start).wall);
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["ga_ms"] = 1e3 * ga.wall / runs;
+  state.counters["floor_ms"] = 1e3 * floor.wall / runs;
+  state.counters["ga/floor"] = ga.wall / floor.wall;
+  state.counters["ga/floor_cpu"] = ga.cpu / floor.cpu;
+  state.counters["evaluations"] = evaluations / runs;
+}
+BENCHMARK(BM_GaAgainstFloorBySize)->ArgName("samples")->Arg(30)->Arg(100)->Arg(300)->Arg(1000)
+    ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // The GA's breeding alone, with the shipped operators and nothing else: a run's worth of
 // generations of frictune's GA (four islands of 75, T = 10,000, the p_m schedule, decade
@@ -358,7 +416,7 @@ BENCHMARK(BM_GaScaling)->ArgName("threads")->Arg(2)->Arg(0)->UseManualTime()
 
 #ifdef FRICTUNE_HAVE_PAGMO
 std::pair<pagmo::vector_double, pagmo::vector_double> PagmoBounds() {
-  const ParameterBounds& bounds = Table2Bounds();
+  const ParameterBounds& bounds = Table2().bounds;
   return {bounds.lower, bounds.upper};
 }
 
