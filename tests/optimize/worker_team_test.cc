@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace frictune::internal {
@@ -37,6 +39,24 @@ TEST(WorkerTeam, SpreadsTasksOverItsThreads) {
 }
 
 TEST(WorkerTeam, CountsTheCoresItMayUse) { EXPECT_GE(AvailableCores(), 1); }
+
+// Tasks 2 and 5 of 7 throw: every task still runs once, and the failure of task 2, the
+// lowest index, reaches the caller, on one thread as on several.
+TEST(RunEach, RunsEveryTaskOnceAndRethrowsTheLowestIndexFailure) {
+  for (int threads : {1, 2, 5}) {
+    std::vector<std::atomic<int>> runs(7);
+    try {
+      RunEach(threads, 7, [&runs](int i) {
+        ++runs[i];
+        if (i == 2 || i == 5) throw std::runtime_error("task " + std::to_string(i));
+      });
+      ADD_FAILURE() << "no exception on " << threads << " threads";
+    } catch (const std::runtime_error& error) {
+      EXPECT_STREQ(error.what(), "task 2") << threads << " threads";
+    }
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(runs[i].load(), 1) << "task " << i << ", " << threads << " threads";
+  }
+}
 
 }  // namespace
 }  // namespace frictune::internal

@@ -2,6 +2,9 @@
 
 #include <sched.h>
 
+#include <algorithm>
+#include <exception>
+
 namespace frictune::internal {
 
 WorkerTeam::WorkerTeam(int threads) {
@@ -70,6 +73,25 @@ void WorkerTeam::Work() {
       task = task_;
     }
     Drain(round, count, task);
+  }
+}
+
+void RunEach(int threads, int count, const std::function<void(int)>& task) {
+  std::vector<std::exception_ptr> errors(count);
+  const std::function<void(int)> guarded = [&](int i) {
+    try {
+      task(i);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  if (threads > 1 && count > 1) {
+    WorkerTeam(std::min(threads, count)).Run(count, guarded);
+  } else {
+    for (int i = 0; i < count; ++i) guarded(i);
+  }
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
   }
 }
 

@@ -45,6 +45,11 @@ class WorkerTeam {
   std::vector<std::thread> workers_;
 };
 
+// Calls task(i) once for each i in [0, count) on a team of up to `threads` threads, or in
+// order on the calling thread when threads <= 1 or count <= 1. A task may throw: the
+// others still run, and once all are done the exception of the lowest index is rethrown.
+void RunEach(int threads, int count, const std::function<void(int)>& task);
+
 // The thread count a setting of 0 stands for: the cores this process may run on.
 int AvailableCores();
 

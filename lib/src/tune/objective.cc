@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <sstream>
 #include <stdexcept>
 
@@ -218,23 +217,8 @@ Evaluation TuningObjective::Evaluate(const std::vector<double>& values, int thre
   const int n = static_cast<int>(scenarios_.size());
   Evaluation evaluation;
   evaluation.scenarios.resize(n);
-  std::vector<std::exception_ptr> errors(n);
   // Scenarios on sleeping worker threads (internal::WorkerTeam), each taking the next.
-  const auto run = [&](int i) {
-    try {
-      evaluation.scenarios[i] = Run(scenarios_[i], values);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  };
-  if (threads > 1 && n > 1) {
-    internal::WorkerTeam(std::min(threads, n)).Run(n, run);
-  } else {
-    for (int i = 0; i < n; ++i) run(i);
-  }
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);
-  }
+  internal::RunEach(threads, n, [&](int i) { evaluation.scenarios[i] = Run(scenarios_[i], values); });
   double worst = 0.0, sum = 0.0, weights = 0.0;
   for (int i = 0; i < n; ++i) {
     const double weighted = scenarios_[i].weight * evaluation.scenarios[i].cost;
