@@ -82,6 +82,8 @@ int RunBatchCommand(BatchCommandOptions options) {
   JointAnalysis analysis;
   if (diagnose) {
     options.diagnose.structure.seed = options.settings.pipeline.ga.seed;
+    // Joints run in parallel; a diagnosis's own threads would only compete for the cores.
+    if (options.jobs != 1) options.diagnose.threads = 1;
     analysis = DiagnoseAnalysis(options.settings.drive, options.settings.csv,
                                 ParseModel(options.model), options.diagnose);
   } else {
@@ -132,8 +134,9 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       "Each joint's record is written whole as soon as it is done. A joint whose record\n"
       "exists for the same log and reference contents and the same options is skipped, so\n"
       "a killed run resumes where it stopped; a joint that fails gets an error record and\n"
-      "the batch goes on. Joints run in parallel (--jobs); the GA's own threads are then 1,\n"
-      "which changes no result. Then 'frictune merge DIR' makes the fleet table.\n"
+      "the batch goes on. Joints run in parallel (--jobs); the GA's and diagnose's own\n"
+      "threads are then 1, which changes no result. Then 'frictune merge DIR' makes the\n"
+      "fleet table.\n"
       "--command identify (the default) fits each log as 'frictune identify' does, with\n"
       "--method, --add, --bound and the GA, Ceres and NLopt options; --command diagnose\n"
       "diagnoses each as 'frictune diagnose' does, with --model, --folds and --seed, and\n"

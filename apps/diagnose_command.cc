@@ -175,6 +175,10 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner) {
                       "Seed of the position periodogram's permutation test")
       ->check(WholeNumber(0, kLargestUint64))
       ->capture_default_str();
+  command->add_option("--threads", settings->options.threads,
+                      "Threads, one candidate's fit each at a time (0 = all cores); never changes the result")
+      ->check(WholeNumber(0, kLargestInt))
+      ->capture_default_str();
   AddDriveOptions(*command, &settings->drive);
   command->add_option("--json", settings->json_path, "Also write the diagnosis as JSON to FILE");
   AddReportOption(*command, &settings->report_path);

@@ -60,6 +60,13 @@ TEST(DiagnoseCli, ABadModelIsAUsageError) {
   EXPECT_NE(run.output.find("no-such-effect"), std::string::npos) << run.output;
 }
 
+TEST(DiagnoseCli, ANegativeThreadCountIsAUsageErrorNamingOptionAndValue) {
+  const auto run = Frictune("diagnose " + testing::Table2SweepPath() + " --quiet --threads -2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--threads"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("-2"), std::string::npos) << run.output;
+}
+
 TEST(DiagnoseCli, AModelEffectWhoseColumnIsMissingIsBadData) {
   const auto run = Frictune("diagnose " + testing::Table2SweepPath() + " --quiet --model +temperature");
   EXPECT_EQ(run.exit_code, 1);

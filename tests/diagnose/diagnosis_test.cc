@@ -97,6 +97,14 @@ const CandidateResult& CandidateNamed(const Diagnosis& d, const std::string& nam
   throw std::invalid_argument("no candidate " + name);
 }
 
+// DiagnosisToJson holds every number and word of a diagnosis (its fits, scores, verdicts,
+// notes and the skipped effects), so equal JSON is an equal diagnosis.
+std::string DiagnosedOnThreads(const Measurements& data, int threads) {
+  DiagnoseOptions options;
+  options.threads = threads;
+  return DiagnosisToJson(Diagnose(data, FrictionModel(), options)).dump();
+}
+
 // Cogging and churning drag on a time-ordered log, where position, speed and time move
 // together: fitted alone, the ripple leaves the drag's bias in the position bins, so its
 // structure is gone only with the drag beside it (rule 4 beside a partner). The drag is
@@ -123,6 +131,9 @@ TEST_F(LongDiagnosis, CoggingAndDragOnALogAreFoundOneAfterTheOther) {
   EXPECT_FALSE(steps[2].missing_effect);
   EXPECT_NEAR(steps[2].current.rms, 0.02, 0.003);
   EXPECT_FALSE(steps[2].remaining_structure);
+  // The candidates are fitted on threads of their own, their partners after them: the
+  // same diagnosis on one thread as on two.
+  EXPECT_EQ(DiagnosedOnThreads(data, 1), DiagnosedOnThreads(data, 2));
 }
 
 // Inertia and cogging on a sinusoid, whose acceleration is proportional to position: the
@@ -239,6 +250,22 @@ TEST(DiagnoseOptions, RejectBadSettings) {
   options = DiagnoseOptions{};
   options.structure.alpha = 0.0;
   EXPECT_THROW(options.Validate(), std::invalid_argument);
+  options = DiagnoseOptions{};
+  options.threads = -1;
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
+}
+
+// The candidates' fits run on threads of their own: a sweep at three payloads with drag
+// and load-dependent friction hidden (three candidates, one of them named) is diagnosed
+// the same, bit for bit, on one, two and three threads.
+TEST(Diagnose, TheThreadCountNeverChangesTheResult) {
+  const ParameterizedModel truth =
+      Truth({ParseEffect("quadratic-viscous"), ParseEffect("load-dependent")},
+            {{"cq_pos", 0.02}, {"cq_neg", 0.02}, {"kc_load", 0.2}, {"ks_load", 0.1}});
+  const Measurements data = GenerateMeasurements(truth, Sweep({0.0, 1.0, 2.0}), 0.02, 7);
+  const std::string one = DiagnosedOnThreads(data, 1);
+  EXPECT_NE(one.find("\"missing_effect\":\""), std::string::npos);
+  for (int threads : {2, 3}) EXPECT_EQ(DiagnosedOnThreads(data, threads), one) << threads << " threads";
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "frictune/identify/identifier.h"
 #include "frictune/identify/separable_identifier.h"
 
+#include "../optimize/worker_team.h"
+
 namespace frictune {
 namespace {
 
@@ -199,6 +201,47 @@ std::string FallOf(double fall, Format format) {
   return fall >= 0.0 ? "falls by " + format(fall) : "rises by " + format(-fall);
 }
 
+// `effect` added to `current` (`candidate_model`, adapted to the data's scale), fitted,
+// cross-validated and judged by rules 1-4 against the current model's `score`. Throws
+// std::invalid_argument where the effect cannot be fitted on these data.
+CandidateResult ScoreCandidate(const Measurements& data, const FrictionModel& current, const ModelScore& score,
+                               const Effect& effect, const FrictionModel& candidate_model, const DataScale& scale,
+                               const CrossValidationFolds& folds, const DiagnoseOptions& options) {
+  CandidateResult c;
+  c.effect = effect;
+  c.name = EffectSpecification(effect);
+  c.targets = TargetsOf(effect.kind);
+  const ModelData candidate_data = PrepareModelData(data, candidate_model);
+  if (effect.kind == EffectKind::kLugre) {
+    c.score = ScoreWithLugre(candidate_data, candidate_model, scale, score.fit, folds);
+  } else {
+    const ParameterBounds bounds = DefaultBounds(candidate_model, scale);
+    const std::vector<double> start = SeededStart(candidate_model, scale, bounds, score.fit);
+    c.score = ScoreModel(candidate_data, candidate_model, bounds, &start, folds);
+  }
+  c.delta_bic = score.bic - c.score.bic;
+  c.delta_aicc = score.aicc - c.score.aicc;
+  c.held_out_gain = 1.0 - c.score.held_out_rms / score.held_out_rms;
+  std::string why;
+  c.identified = EffectIdentified(c.score, current, &why);
+  if (c.delta_bic < options.bic_margin) {
+    c.verdict = "BIC " + FallOf(c.delta_bic, [](double x) { return FormatNumber(x); }) + "; it must fall by " +
+                FormatNumber(options.bic_margin) + " or more";
+  } else if (c.held_out_gain < options.held_out_margin) {
+    c.verdict = "held-out RMS " + FallOf(c.held_out_gain, Percent) + "; it must fall by " +
+                Percent(options.held_out_margin) + " or more";
+  } else if (!c.identified) {
+    c.verdict = why;
+  } else {
+    c.structure = AnalyseResiduals(data, c.score.residuals, options.structure);
+    const std::string remaining = RemainingTarget(*c.structure, c.targets);
+    c.targets_cleared = remaining.empty();
+    c.qualifies = remaining.empty();
+    c.verdict = c.qualifies ? Qualifies(c) + "; its structure is gone" : "the structure it targets remains: " + remaining;
+  }
+  return c;
+}
+
 }  // namespace
 
 void DiagnoseOptions::Validate() const {
@@ -213,6 +256,9 @@ void DiagnoseOptions::Validate() const {
   if (!(time_confound > 0.0 && time_confound <= 1.0)) {
     throw std::invalid_argument("time_confound must be in (0, 1], while " + FormatNumber(time_confound) +
                                 " was given");
+  }
+  if (threads < 0) {
+    throw std::invalid_argument("threads must be >= 0, while " + std::to_string(threads) + " was given");
   }
   structure.Validate();
 }
@@ -248,63 +294,52 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
 
   const ApplicableEffects applicable = EffectsApplicableTo(data);
   result.skipped = applicable.skipped;
+  // Each effect not in the model yet: skipped (why) or a candidate, in the library's order.
+  struct Trial {
+    Effect effect;
+    FrictionModel model;
+    std::string skipped;
+    CandidateResult candidate;
+  };
+  std::vector<Trial> trials;
   for (const Effect& effect : applicable.effects) {
     if (current.Has(effect.kind)) continue;
-    const std::string name = InfoOf(effect.kind).name;
-    FrictionModel candidate_model = current.With(effect);
-    candidate_model.AdaptTo(scale);
-    std::string constant;
-    const ParameterLayout layout = candidate_model.Layout(scale);
+    Trial trial{effect, current.With(effect), "", {}};
+    trial.model.AdaptTo(scale);
+    const ParameterLayout layout = trial.model.Layout(scale);
     for (const ParameterSpec& spec : layout.specs()) {
       const auto signal = data.signals.find(spec.needs_variation_of);
       if (signal == data.signals.end() || signal->second.empty()) continue;
       const auto [low, high] = std::minmax_element(signal->second.begin(), signal->second.end());
-      if (*low == *high) constant = spec.needs_variation_of;
+      if (*low == *high) trial.skipped = InfoOf(effect.kind).name + ": the data hold a single " + spec.needs_variation_of;
     }
-    if (!constant.empty()) {
-      result.skipped.push_back(name + ": the data hold a single " + constant);
-      continue;
-    }
-    CandidateResult c;
-    c.effect = effect;
-    c.name = EffectSpecification(effect);
-    c.targets = TargetsOf(effect.kind);
+    trials.push_back(std::move(trial));
+  }
+  // The candidates' fits are independent, so they run on threads of their own. The two
+  // with a search of their own, LuGre's start and the ripple's period, take the longest
+  // and go first, so that neither starts last.
+  std::vector<Trial*> to_fit;
+  for (Trial& trial : trials) {
+    if (trial.skipped.empty()) to_fit.push_back(&trial);
+  }
+  std::stable_partition(to_fit.begin(), to_fit.end(), [](const Trial* t) {
+    return t->effect.kind == EffectKind::kLugre || t->effect.kind == EffectKind::kPositionRipple;
+  });
+  const int threads = options.threads > 0 ? options.threads : internal::AvailableCores();
+  internal::RunEach(threads, static_cast<int>(to_fit.size()), [&](int n) {
+    Trial& trial = *to_fit[n];
     try {
-      const ModelData candidate_data = PrepareModelData(data, candidate_model);
-      if (effect.kind == EffectKind::kLugre) {
-        c.score = ScoreWithLugre(candidate_data, candidate_model, scale, result.current.fit, folds);
-      } else {
-        const ParameterBounds bounds = DefaultBounds(candidate_model, scale);
-        const std::vector<double> start = SeededStart(candidate_model, scale, bounds, result.current.fit);
-        c.score = ScoreModel(candidate_data, candidate_model, bounds, &start, folds);
-      }
+      trial.candidate = ScoreCandidate(data, current, result.current, trial.effect, trial.model, scale, folds, options);
     } catch (const std::invalid_argument& error) {
-      result.skipped.push_back(name + ": " + error.what());
-      continue;
+      trial.skipped = InfoOf(trial.effect.kind).name + ": " + error.what();
     }
-    c.delta_bic = result.current.bic - c.score.bic;
-    c.delta_aicc = result.current.aicc - c.score.aicc;
-    c.held_out_gain = 1.0 - c.score.held_out_rms / result.current.held_out_rms;
-    std::string why;
-    c.identified = EffectIdentified(c.score, current, &why);
-    if (c.delta_bic < options.bic_margin) {
-      c.verdict = "BIC " + FallOf(c.delta_bic, [](double x) { return FormatNumber(x); }) +
-                  "; it must fall by " + FormatNumber(options.bic_margin) + " or more";
-    } else if (c.held_out_gain < options.held_out_margin) {
-      c.verdict = "held-out RMS " +
-                  FallOf(c.held_out_gain, Percent) +
-                  "; it must fall by " + Percent(options.held_out_margin) + " or more";
-    } else if (!c.identified) {
-      c.verdict = why;
+  });
+  for (Trial& trial : trials) {
+    if (trial.skipped.empty()) {
+      result.candidates.push_back(std::move(trial.candidate));
     } else {
-      c.structure = AnalyseResiduals(data, c.score.residuals, options.structure);
-      const std::string remaining = RemainingTarget(*c.structure, c.targets);
-      c.targets_cleared = remaining.empty();
-      c.qualifies = remaining.empty();
-      c.verdict = c.qualifies ? Qualifies(c) + "; its structure is gone"
-                              : "the structure it targets remains: " + remaining;
+      result.skipped.push_back(std::move(trial.skipped));
     }
-    result.candidates.push_back(std::move(c));
   }
   std::stable_sort(result.candidates.begin(), result.candidates.end(),
                    [](const CandidateResult& a, const CandidateResult& b) {
@@ -316,7 +351,9 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
   // structure is gone once one other candidate is fitted beside it, each of the two
   // lowering BIC by bic_margin against the other alone, qualifies too; the partner is
   // tried in the next step, from the model with this one added. Candidates are taken best
-  // first up to the first that qualifies, the only one that can be named.
+  // first up to the first that qualifies, the only one that can be named. The partners
+  // are tried one after the other, since the search stops at the first that clears it: a
+  // later one fitted at the same time (LuGre's pair the slowest) would only be waited for.
   for (CandidateResult& c : result.candidates) {
     if (c.qualifies) break;
     if (!c.targets_cleared) continue;  // rules 1-3 do not hold

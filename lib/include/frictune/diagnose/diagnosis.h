@@ -22,6 +22,9 @@ struct DiagnoseOptions {
   // cannot be told from a drift in time, in (0, 1].
   double time_confound = 0.95;
   StructureOptions structure;
+  // Threads for the candidates' fits, one candidate each at a time (0 = all cores), >= 0;
+  // never changes the result.
+  int threads = 0;
 
   // Throws std::invalid_argument naming a bad setting and its value.
   void Validate() const;

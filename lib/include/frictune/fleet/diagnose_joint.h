@@ -12,7 +12,9 @@ namespace frictune {
 // diagnosed on it (Diagnose: the fit, where it fails, the candidates and the verdict), the
 // result as DiagnosisToJson with the reader's warnings among its notes. Its `base` is the
 // fit of `model` (params and standard errors), which merge reads for the joint's
-// parameters and drift, beside `missing_effect`.
+// parameters and drift, beside `missing_effect`. Set options.threads to 1 when the batch
+// runs joints in parallel, where a diagnosis's own threads would only compete for the
+// same cores.
 JointAnalysis DiagnoseAnalysis(const Drive& drive, const CsvReadOptions& csv,
                                const FrictionModel& model, const DiagnoseOptions& options);
 
