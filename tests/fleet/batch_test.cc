@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "scratch_files.h"
 #include "frictune/fleet/content_hash.h"
@@ -137,6 +139,30 @@ TEST_F(RunBatchTest, ResultsDoNotDependOnTheNumberOfJobs) {
   options.jobs = 3;
   RunBatch(manifest(), Counting(&calls), parallel, options);
   EXPECT_EQ(ReadText(parallel.PathOf("d")), serial);
+}
+
+// A record that cannot be written (a folder stands where joint c's record goes, which
+// even root cannot replace) stops neither the other joints nor the batch: every other
+// record is written, and the failure reaches the caller once the batch is done, on one
+// job as on three.
+TEST_F(RunBatchTest, ARecordThatCannotBeWrittenFailsTheBatchAfterTheOtherJoints) {
+  std::filesystem::create_directories(store_.PathOf("c"));
+  WriteText(store_.PathOf("c") + "/keep", "a folder, not a record");
+  for (int jobs : {1, 3}) {
+    std::atomic<int> calls{0};
+    BatchOptions options;
+    options.jobs = jobs;
+    options.options = "jobs=" + std::to_string(jobs);  // every joint is computed again
+    try {
+      RunBatch(manifest(), Counting(&calls), store_, options);
+      ADD_FAILURE() << "no exception on " << jobs << " jobs";
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find(store_.PathOf("c")), std::string::npos) << error.what();
+    }
+    for (const char* joint : {"a", "b", "d", "bad"}) {
+      EXPECT_EQ(Record(store_, joint)["input"]["options"], options.options) << joint << ", " << jobs << " jobs";
+    }
+  }
 }
 
 TEST(BatchOptions, RejectsNegativeJobsAndABadShard) {

@@ -37,6 +37,9 @@ std::string ResultStore::PathOf(const std::string& joint) const {
 }
 
 bool ResultStore::IsCurrent(const std::string& joint, const JointInput& input) const {
+  // Anything but a file where the record goes (a folder, say) is no record; writing one
+  // then fails naming the path.
+  if (!std::filesystem::is_regular_file(PathOf(joint))) return false;
   std::ifstream file(PathOf(joint));
   if (!file) return false;
   const nlohmann::json record = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);

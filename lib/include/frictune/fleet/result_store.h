@@ -35,7 +35,7 @@ class ResultStore {
   std::string PathOf(const std::string& joint) const;
 
   // True when DIR/<joint>.json is a record of this joint for `input` (a record that does
-  // not parse is not current: it is computed again).
+  // not parse, or a path that is not a file, is not current: it is computed again).
   bool IsCurrent(const std::string& joint, const JointInput& input) const;
 
   // Writes the record of `entry`: `result` or else `error`, and the reference.
