@@ -93,38 +93,23 @@ BatchProgress RunBatch(const Manifest& manifest, const JointAnalysis& analysis,
   BatchProgress progress;
   progress.total = selected.size();
   const int threads = options.jobs > 0 ? options.jobs : internal::AvailableCores();
-  std::exception_ptr write_failure;
-  std::mutex mutex;  // guards write_failure, progress and the progress callback
+  std::mutex mutex;  // guards progress and the progress callback
   // Joints take very different times (a bad row is instant, a GA run is not), so each
-  // thread takes the next joint when it is free; idle threads sleep.
-  internal::WorkerTeam team(threads);
-  team.Run(static_cast<int>(selected.size()), [&](int k) {
-    Outcome outcome = Outcome::kFailed;
-    bool written = true;
-    try {
-      outcome = RunJoint(*selected[k], analysis, store, options);
-    } catch (...) {
-      // Only a record that cannot be written reaches here; a task must not throw, so the
-      // first is kept and rethrown after the batch.
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (!write_failure) write_failure = std::current_exception();
-      written = false;
+  // thread takes the next joint when it is free; idle threads sleep. Only a record that
+  // cannot be written throws: the batch goes on, and the first such failure by the
+  // manifest's order is rethrown once it is done.
+  internal::RunEach(threads, static_cast<int>(selected.size()), [&](int k) {
+    const Outcome outcome = RunJoint(*selected[k], analysis, store, options);
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++progress.finished;
+    if (outcome == Outcome::kSkipped) {
+      ++progress.skipped;
+    } else {
+      ++progress.computed;
+      if (outcome == Outcome::kFailed) ++progress.failed;
     }
-    {
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (written) {
-        ++progress.finished;
-        if (outcome == Outcome::kSkipped) {
-          ++progress.skipped;
-        } else {
-          ++progress.computed;
-          if (outcome == Outcome::kFailed) ++progress.failed;
-        }
-        if (options.progress) options.progress(progress);
-      }
-    }
+    if (options.progress) options.progress(progress);
   });
-  if (write_failure) std::rethrow_exception(write_failure);
   return progress;
 }
 
