@@ -13,9 +13,9 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cmath>
 #include <string>
 
+#include "frictune/data/speed_sweep.h"
 #include "frictune/diagnose/diagnosis.h"
 #include "frictune/diagnose/diagnosis_json.h"
 #include "frictune/friction/synthetic.h"
@@ -51,11 +51,7 @@ void Run(benchmark::State& state, const Measurements& data) {
 
 Measurements Sweep120() {
   SyntheticMotion motion;
-  for (int k = 0; k < 30; ++k) {
-    const double v = 0.02 * std::pow(250.0, k / 29.0);
-    motion.speeds.push_back(v);
-    motion.speeds.push_back(-v);
-  }
+  motion.speeds = ParseSpeedSweep("log:0.02:5:30");
   motion.samples_per_speed = 2;
   return GenerateMeasurements(HiddenDrag(), motion, 0.02, 1);
 }

@@ -21,8 +21,10 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "frictune/data/speed_sweep.h"
 #include "frictune/friction/model_json.h"
 #include "frictune/friction/synthetic.h"
 #include "frictune/identify/bounds.h"
@@ -272,12 +274,7 @@ const GaSweep& SweepOfSize(int samples) {
   std::unique_ptr<GaSweep>& sweep = sweeps[samples];
   if (!sweep) {
     SyntheticMotion motion;
-    const int speeds = samples / 2;
-    for (int k = 0; k < speeds; ++k) {
-      const double v = 0.02 * std::pow(250.0, k / (speeds - 1.0));
-      motion.speeds.push_back(v);
-      motion.speeds.push_back(-v);
-    }
+    motion.speeds = ParseSpeedSweep("log:0.02:5:" + std::to_string(samples / 2));
     sweep = std::make_unique<GaSweep>(GenerateMeasurements(PaperTable2Model(), motion, 0.02, 1));
   }
   return *sweep;
