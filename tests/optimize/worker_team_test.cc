@@ -38,7 +38,13 @@ TEST(WorkerTeam, SpreadsTasksOverItsThreads) {
   EXPECT_EQ(seen.size(), 2u);
 }
 
-TEST(WorkerTeam, CountsTheCoresItMayUse) { EXPECT_GE(AvailableCores(), 1); }
+// A setting of 0 stands for the cores this process may use, at least one; any other is
+// taken as it is.
+TEST(ThreadCount, IsTheSettingOrForZeroTheCoresItMayUse) {
+  EXPECT_GE(ThreadCount(0), 1);
+  EXPECT_EQ(ThreadCount(1), 1);
+  EXPECT_EQ(ThreadCount(3), 3);
+}
 
 // Tasks 2 and 5 of 7 throw: every task still runs once, and the failure of task 2, the
 // lowest index, reaches the caller, on one thread as on several.

@@ -325,7 +325,7 @@ Diagnosis Diagnose(const Measurements& raw, const FrictionModel& model, const Di
   std::stable_partition(to_fit.begin(), to_fit.end(), [](const Trial* t) {
     return t->effect.kind == EffectKind::kLugre || t->effect.kind == EffectKind::kPositionRipple;
   });
-  const int threads = options.threads > 0 ? options.threads : internal::AvailableCores();
+  const int threads = internal::ThreadCount(options.threads);
   internal::RunEach(threads, static_cast<int>(to_fit.size()), [&](int n) {
     Trial& trial = *to_fit[n];
     try {

@@ -92,7 +92,7 @@ BatchProgress RunBatch(const Manifest& manifest, const JointAnalysis& analysis,
   }
   BatchProgress progress;
   progress.total = selected.size();
-  const int threads = options.jobs > 0 ? options.jobs : internal::AvailableCores();
+  const int threads = internal::ThreadCount(options.jobs);
   std::mutex mutex;  // guards progress and the progress callback
   // Joints take very different times (a bad row is instant, a GA run is not), so each
   // thread takes the next joint when it is free; idle threads sleep. Only a record that

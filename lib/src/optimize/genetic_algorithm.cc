@@ -274,9 +274,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     return true;
   };
 
-  const int threads =
-      std::min(options_.threads > 0 ? options_.threads : internal::AvailableCores(),
-               island_count);
+  const int threads = std::min(internal::ThreadCount(options_.threads), island_count);
   internal::WorkerTeam team(threads);
   schedule.Run(team, run_epoch, merge);  // the progress calls come from this thread
   result.seconds =

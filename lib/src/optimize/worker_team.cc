@@ -95,7 +95,8 @@ void RunEach(int threads, int count, const std::function<void(int)>& task) {
   }
 }
 
-int AvailableCores() {
+int ThreadCount(int setting) {
+  if (setting > 0) return setting;
   cpu_set_t set;
   if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
   const unsigned cores = std::thread::hardware_concurrency();

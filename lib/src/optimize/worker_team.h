@@ -50,7 +50,8 @@ class WorkerTeam {
 // others still run, and once all are done the exception of the lowest index is rethrown.
 void RunEach(int threads, int count, const std::function<void(int)>& task);
 
-// The thread count a setting of 0 stands for: the cores this process may run on.
-int AvailableCores();
+// The threads a thread-count setting (>= 0) stands for: the setting itself, or for 0 the
+// cores this process may run on.
+int ThreadCount(int setting);
 
 }  // namespace frictune::internal

@@ -87,7 +87,7 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
   }
   const auto began = std::chrono::steady_clock::now();
   const Plan plan = ParseOptimizer(options_.optimizer);
-  const int threads = options_.threads > 0 ? options_.threads : internal::AvailableCores();
+  const int threads = internal::ThreadCount(options_.threads);
   const std::size_t n = variables.size();
   const auto values_of = [&variables, n](const double* u) {
     std::vector<double> values(n);
