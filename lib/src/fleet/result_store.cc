@@ -39,8 +39,9 @@ std::string ResultStore::PathOf(const std::string& joint) const {
 bool ResultStore::IsCurrent(const std::string& joint, const JointInput& input) const {
   // Anything but a file where the record goes (a folder, say) is no record; writing one
   // then fails naming the path.
-  if (!std::filesystem::is_regular_file(PathOf(joint))) return false;
-  std::ifstream file(PathOf(joint));
+  const std::string path = PathOf(joint);
+  if (!std::filesystem::is_regular_file(path)) return false;
+  std::ifstream file(path);
   if (!file) return false;
   const nlohmann::json record = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
   return record.is_object() && record.value("kind", "") == kFleetRecordKind &&
