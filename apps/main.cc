@@ -21,14 +21,14 @@ int main(int argc, char** argv) {
   frictune::cli::Runner runner;
   frictune::cli::AddIdentifyCommand(app, &runner);
   frictune::cli::AddCompareCommand(app, &runner);
-  frictune::cli::AddGenerateCommand(app, &runner);
-  frictune::cli::AddSimulateCommand(app, &runner);
-  frictune::cli::AddBatchCommand(app, &runner);
-  frictune::cli::AddMergeCommand(app, &runner);
   frictune::cli::AddDiagnoseCommand(app, &runner);
+  frictune::cli::AddGenerateCommand(app, &runner);
   frictune::cli::AddEffectsCommand(app, &runner);
   frictune::cli::AddTuneCommand(app, &runner);
+  frictune::cli::AddSimulateCommand(app, &runner);
   frictune::cli::AddReportCommand(app, &runner);
+  frictune::cli::AddBatchCommand(app, &runner);
+  frictune::cli::AddMergeCommand(app, &runner);
   frictune::cli::SetCommandLine(argc, argv);
 
   try {

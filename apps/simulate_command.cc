@@ -170,11 +170,14 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* command = app.add_subcommand(
       "simulate",
-      "Closed-loop simulation of the one-joint picking manipulator (gas-spring equilibrator,\n"
-      "gravity, Stribeck friction, disturbance) under a sampled position controller, and its\n"
-      "metrics. Settings: built-in defaults (data/picking_manipulator.json documents each),\n"
-      "then --config, then the flags below, then --set KEY=VALUE.\n"
-      "Example (the paper's Figure 7 scenario, 1.5 kg payload):\n"
+      "Simulate the picking manipulator in closed loop under a position controller");
+  command->footer(
+      "The one-joint picking manipulator (gas-spring equilibrator, gravity, Stribeck friction,\n"
+      "disturbance) under a sampled position controller, and its metrics. Settings: built-in\n"
+      "defaults (data/picking_manipulator.json documents each), then --config, then the flags\n"
+      "above, then --set KEY=VALUE.\n"
+      "\n"
+      "Examples (the paper's Figure 7 scenario, 1.5 kg payload):\n"
       "  frictune simulate --controller anftsm --load 1.5 --csv fig7.csv --json fig7.json\n"
       "  frictune simulate --load 1.5 --report fig7.html");
   command->add_option("--config", options->config_path,

@@ -231,7 +231,7 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* command = app.add_subcommand(
       "tune",
-      "Tune a controller's gains against the closed-loop simulation over several scenarios.");
+      "Tune a controller's gains against the closed-loop simulation over several scenarios");
   command->footer(
       "Each candidate runs the closed loop of every scenario (no trajectory kept) and scores\n"
       "per scenario  T_c + 10 ITAE + 0.01 chattering + 2 saturation  (T_c the convergence\n"

@@ -286,7 +286,7 @@ TEST_F(Cli, UnknownOptionsAndCommandsAreNamedWithTheNearestOnes) {
       {"generate --add quadratic-viscous" + output,
        "frictune generate has no option --add; it takes effects with --effect"},
       {"simulate --folds 3",
-       "frictune simulate has no option --folds (--folds is an option of batch and diagnose)"},
+       "frictune simulate has no option --folds (--folds is an option of diagnose and batch)"},
       {"identify" + sweep + " --version",
        "frictune identify has no option --version (--version goes before the command: "
        "frictune --version)"},
@@ -295,10 +295,10 @@ TEST_F(Cli, UnknownOptionsAndCommandsAreNamedWithTheNearestOnes) {
        "unexpected argument 'second.csv': frictune identify takes DATA.csv and options"},
       {"tune anftsm", "unexpected argument 'anftsm': frictune tune takes options only"},
       {"identfy" + sweep, "'identfy' is not a frictune command; did you mean identify?"},
-      {"frob", "'frob' is not a frictune command; the commands are identify, compare, generate, "
-               "simulate, batch, merge, diagnose, effects, tune and report"},
-      {"", "no command given; the commands are identify, compare, generate, simulate, batch, "
-           "merge, diagnose, effects, tune and report"},
+      {"frob", "'frob' is not a frictune command; the commands are identify, compare, diagnose, "
+               "generate, effects, tune, simulate, report, batch and merge"},
+      {"", "no command given; the commands are identify, compare, diagnose, generate, effects, "
+           "tune, simulate, report, batch and merge"},
   };
   for (const UsageError& c : cases) ExpectUsageError(c);
   EXPECT_FALSE(std::filesystem::exists(Path("x.csv")));
@@ -524,11 +524,26 @@ TEST_F(Cli, CompareRunsOnEveryMeasuredSweep) {
   }
 }
 
-TEST_F(Cli, CompareHelpTeachesWithAnExample) {
-  const CommandResult run = Frictune("compare --help");
-  EXPECT_EQ(run.exit_code, 0);
-  EXPECT_NE(run.output.find("--methods"), std::string::npos);
-  EXPECT_NE(run.output.find("Example"), std::string::npos);
+// Every command's --help ends with an example of that command, and `frictune --help`
+// sums each command up in one line.
+TEST_F(Cli, EveryCommandsHelpTeachesWithAnExample) {
+  const CommandResult overview = Frictune("--help");
+  EXPECT_EQ(overview.exit_code, 0);
+  for (const std::string command : {"identify", "compare", "generate", "simulate", "batch",
+                                    "merge", "diagnose", "effects", "tune", "report"}) {
+    SCOPED_TRACE(command);
+    const CommandResult run = Frictune(command + " --help");
+    EXPECT_EQ(run.exit_code, 0);
+    const std::size_t example = run.output.find("Example");
+    ASSERT_NE(example, std::string::npos);
+    EXPECT_NE(run.output.find("frictune " + command + " ", example), std::string::npos);
+    const std::size_t line = overview.output.find("\n  " + command + " ");
+    ASSERT_NE(line, std::string::npos);
+    const std::size_t next = overview.output.find('\n', line + 1);
+    // CLI11 indents a summary's continuation lines under the summary.
+    EXPECT_NE(overview.output.compare(next + 1, 3, "   "), 0)
+        << "the summary of " << command << " runs over one line";
+  }
 }
 
 TEST_F(Cli, JsonIsNotWrittenWhenTheRunFails) {
