@@ -524,7 +524,7 @@ TEST_F(Cli, CompareRunsOnEveryMeasuredSweep) {
   }
 }
 
-// Every command's --help ends with an example of that command, and `frictune --help`
+// Every command's --help shows an example of that command, and `frictune --help`
 // sums each command up in one line.
 TEST_F(Cli, EveryCommandsHelpTeachesWithAnExample) {
   const CommandResult overview = Frictune("--help");
