@@ -1,6 +1,7 @@
 #include "worker_team.h"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <set>
@@ -44,6 +45,25 @@ TEST(ThreadCount, IsTheSettingOrForZeroTheCoresItMayUse) {
   EXPECT_GE(ThreadCount(0), 1);
   EXPECT_EQ(ThreadCount(1), 1);
   EXPECT_EQ(ThreadCount(3), 3);
+}
+
+// Limited to one core (as `taskset -c 0` would), this thread counts one core for 0
+// however many the machine has, and a setting is still taken as it is.
+TEST(ThreadCount, ZeroCountsOnlyTheCoresThisProcessMayRunOn) {
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  int first = 0;
+  while (!CPU_ISSET(first, &allowed)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const int zero = ThreadCount(0);
+  const int three = ThreadCount(3);
+  ASSERT_EQ(sched_setaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(zero, 1);
+  EXPECT_EQ(three, 3);
+  EXPECT_EQ(ThreadCount(0), CPU_COUNT(&allowed));
 }
 
 // Tasks 2 and 5 of 7 throw: every task still runs once, and the failure of task 2, the
