@@ -75,6 +75,9 @@ TEST(IdentificationPipeline, RejectsMalformedMethodsWithTheReason) {
             std::string::npos);
   EXPECT_NE(message("nlopt:LN_").find("'LN_' (NLopt's names"), std::string::npos);
   EXPECT_NE(message("ceres+ga").find("can only be the first stage"), std::string::npos);
+  EXPECT_NE(message("ga+nlopt:GN_DIRECT_L").find("can only be the first stage"),
+            std::string::npos);
+  EXPECT_EQ(message("ga+nlopt:LN_BOBYQA"), "no exception");
   EXPECT_NE(message("ga+").find("empty stage"), std::string::npos);
   PipelineOptions robust;
   robust.ceres.loss = CeresIdentifier::Loss::kHuber;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace frictune {
 namespace {
@@ -71,6 +72,26 @@ TEST(NloptMinimizer, StopsAtTheBudget) {
   const NloptMinimizer::Result result = NloptMinimizer(options).Minimize(Rosenbrock(), {0, 0});
   EXPECT_EQ(result.evaluations, 50);
   EXPECT_EQ(result.termination, "MAXEVAL_REACHED");
+}
+
+// DIRECT samples the box from its centre and never visits the start; started at the
+// optimum, a few evaluations cannot reach it, yet the result is the start, evaluated first
+// within the budget.
+TEST(NloptMinimizer, AGlobalAlgorithmReturnsNothingWorseThanItsStart) {
+  for (std::int64_t budget : {1, 5}) {
+    NloptMinimizer::Options options = With("GN_DIRECT_L");
+    options.max_evaluations = budget;
+    const NloptMinimizer::Result result = NloptMinimizer(options).Minimize(Rosenbrock(), {1, 1});
+    EXPECT_EQ(result.cost, 0.0) << budget;
+    EXPECT_EQ(result.x, (std::vector<double>{1, 1})) << budget;
+    EXPECT_EQ(result.evaluations, budget);
+    EXPECT_EQ(result.best_cost_history.front(), 0.0);
+  }
+  EXPECT_TRUE(NloptMinimizer::IsGlobal("GN_DIRECT_L"));
+  EXPECT_TRUE(NloptMinimizer::IsGlobal("G_MLSL_LDS"));
+  EXPECT_FALSE(NloptMinimizer::IsGlobal("LN_BOBYQA"));
+  EXPECT_FALSE(NloptMinimizer::IsGlobal("AUGLAG"));
+  EXPECT_FALSE(NloptMinimizer::IsGlobal("GA"));
 }
 
 TEST(NloptMinimizer, RethrowsWhatTheCostThrows) {

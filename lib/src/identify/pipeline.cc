@@ -4,18 +4,20 @@
 #include <stdexcept>
 
 #include "frictune/data/nearest_names.h"
+#include "frictune/optimize/nlopt_minimizer.h"
 
 namespace frictune {
 namespace {
+
+const std::string kNloptPrefix = "nlopt:";
 
 std::unique_ptr<Identifier> MakeStage(const std::string& stage, const PipelineOptions& options) {
   if (stage == "ga") return std::make_unique<GeneticIdentifier>(options.ga, options.ga_scales);
   if (stage == "separable") return std::make_unique<SeparableIdentifier>(options.separable);
   if (stage == "ceres") return std::make_unique<CeresIdentifier>(options.ceres);
-  const std::string nlopt_prefix = "nlopt:";
-  if (stage.rfind(nlopt_prefix, 0) == 0) {
+  if (stage.rfind(kNloptPrefix, 0) == 0) {
     NloptIdentifier::Options nlopt = options.nlopt;
-    nlopt.algorithm = stage.substr(nlopt_prefix.size());
+    nlopt.algorithm = stage.substr(kNloptPrefix.size());
     return std::make_unique<NloptIdentifier>(nlopt);
   }
   const std::string suggestion = DidYouMean(stage, {"ga", "separable", "ceres"});
@@ -38,7 +40,10 @@ IdentificationPipeline::IdentificationPipeline(const std::string& method,
     if (stage.empty()) {
       throw std::invalid_argument("method '" + method + "' has an empty stage");
     }
-    if (!stages_.empty() && (stage == "ga" || stage == "separable")) {
+    const bool global = stage == "ga" || stage == "separable" ||
+                        (stage.rfind(kNloptPrefix, 0) == 0 &&
+                         NloptMinimizer::IsGlobal(stage.substr(kNloptPrefix.size())));
+    if (!stages_.empty() && global) {
       throw std::invalid_argument("method '" + method + "': " + stage +
                                   " is global and takes no start point, so it can only be "
                                   "the first stage (e.g. " + stage + "+ceres)");

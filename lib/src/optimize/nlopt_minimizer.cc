@@ -94,9 +94,10 @@ void Check(nlopt_result result, nlopt_opt opt, const char* what) {
   }
 }
 
-void SetStopping(nlopt_opt opt, const std::string& name, const NloptMinimizer::Options& options) {
-  Check(nlopt_set_maxeval(opt, static_cast<int>(options.max_evaluations)), opt,
-        "the evaluation budget");
+// `budget` evaluations at most, >= 1 (NLopt reads 0 as no limit).
+void SetStopping(nlopt_opt opt, const std::string& name, const NloptMinimizer::Options& options,
+                 std::int64_t budget) {
+  Check(nlopt_set_maxeval(opt, static_cast<int>(budget)), opt, "the evaluation budget");
   if (options.max_seconds > 0.0) {
     Check(nlopt_set_maxtime(opt, options.max_seconds), opt, "the time budget");
   }
@@ -110,6 +111,10 @@ void SetStopping(nlopt_opt opt, const std::string& name, const NloptMinimizer::O
 bool NloptMinimizer::IsAlgorithm(const std::string& name) {
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(name.c_str());
   return static_cast<int>(algorithm) >= 0 && algorithm < NLOPT_NUM_ALGORITHMS;
+}
+
+bool NloptMinimizer::IsGlobal(const std::string& name) {
+  return IsAlgorithm(name) && name.rfind("G", 0) == 0;
 }
 
 bool NloptMinimizer::NeedsLocalAlgorithm(const std::string& name) {
@@ -167,16 +172,31 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
   Check(nlopt_set_upper_bounds(opt.get(), problem.upper.data()), opt.get(), "the upper bounds");
   Check(nlopt_set_min_objective(opt.get(), &Callback::Function, &callback), opt.get(),
         "the objective");
-  SetStopping(opt.get(), options_.algorithm, options_);
+  // A global algorithm samples the box without looking at the start, which is counted
+  // as a point seen, within the budget, so that the result is never worse than it.
+  const bool evaluates_start = IsGlobal(options_.algorithm);
+  const std::int64_t budget = options_.max_evaluations - (evaluates_start ? 1 : 0);
+  if (budget > 0) SetStopping(opt.get(), options_.algorithm, options_, budget);
   if (NeedsLocalAlgorithm(options_.algorithm)) {
     local.reset(nlopt_create(AlgorithmFromName(options_.local_algorithm), n));
-    SetStopping(local.get(), options_.local_algorithm, options_);
+    SetStopping(local.get(), options_.local_algorithm, options_, options_.max_evaluations);
     Check(nlopt_set_local_optimizer(opt.get(), local.get()), opt.get(), "the local optimizer");
   }
 
-  double cost = 0.0;
-  const nlopt_result status = nlopt_optimize(opt.get(), start.data(), &cost);
+  if (evaluates_start) callback.Evaluate(start.data(), nullptr);
+  double cost = callback.best;
+  const nlopt_result status =
+      budget > 0 ? nlopt_optimize(opt.get(), start.data(), &cost) : NLOPT_MAXEVAL_REACHED;
   if (callback.error) std::rethrow_exception(callback.error);
+  if (status == NLOPT_INVALID_ARGS && !nlopt_get_errmsg(opt.get())) {
+    // NLopt says no more when an algorithm was left out of its build (StoGO and AGS are
+    // optional there) or does not take problems of this kind.
+    throw std::invalid_argument("NLopt rejected " + options_.algorithm +
+                                " with INVALID_ARGS and no reason: this build of NLopt may "
+                                "lack it (GD_STOGO*, GN_AGS are optional), or it does not "
+                                "take a bound-constrained problem of " + std::to_string(n) +
+                                " variables; another algorithm, e.g. LN_BOBYQA, will");
+  }
   if (status == NLOPT_INVALID_ARGS) Check(status, opt.get(), options_.algorithm.c_str());
 
   Result result;

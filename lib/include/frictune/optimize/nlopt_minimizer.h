@@ -46,7 +46,8 @@ class NloptMinimizer {
   // Throws std::invalid_argument for an unknown algorithm name or a bad setting.
   explicit NloptMinimizer(Options options);
 
-  // Starts from `start` (moved into the box). `gradient` is required by the LD_
+  // Starts from `start` (moved into the box); a global algorithm, which samples the box
+  // instead, has `start` evaluated first, so its result is never worse than `start`. `gradient` is required by the LD_
   // algorithms and ignored by the others. Throws std::invalid_argument for a bad problem,
   // a start of the wrong size, a missing gradient, or what NLopt rejects; rethrows what
   // the cost threw.
@@ -57,6 +58,8 @@ class NloptMinimizer {
 
   // True when `name` is an NLopt algorithm name such as "LN_BOBYQA".
   static bool IsAlgorithm(const std::string& name);
+  // True for the global algorithms (GN_*, GD_*, G_MLSL*), which take no start point.
+  static bool IsGlobal(const std::string& name);
   // True for the algorithms that run a local one inside (G_MLSL*, AUGLAG*).
   static bool NeedsLocalAlgorithm(const std::string& name);
 
