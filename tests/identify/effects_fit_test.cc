@@ -371,6 +371,44 @@ TEST(SyntheticEffectsTest, RepeatedPassesSeeEachSpeedAtSeveralTemperatures) {
   EXPECT_THROW(GenerateMeasurements(PaperTable2Model(), motion, 0.0, 1), std::invalid_argument);
 }
 
+// The passes of a time-ordered log follow one another without a jump in speed: a pass of
+// segments ramps back to rest after its last speed, and a sinusoid of 3.3 periods runs on
+// into the next pass instead of starting again from zero.
+TEST(SyntheticEffectsTest, PassesFollowOneAnotherWithoutAJumpInSpeed) {
+  SyntheticMotion segments;
+  segments.kind = SyntheticMotion::Kind::kSegments;
+  segments.speeds = {0.5, -2.0, 3.0};
+  segments.samples_per_speed = 20;
+  segments.ramp_time = 0.01;  // 10 samples, so a ramp moves by a 11th of its change a step
+  segments.loads = {0.0, 1.0};
+  segments.repeats = 2;
+  segments.columns = {"time", "acceleration"};
+  SyntheticMotion sinusoid;
+  sinusoid.kind = SyntheticMotion::Kind::kSinusoid;
+  sinusoid.duration = 3.3;
+  sinusoid.frequency = 1.0;
+  sinusoid.peak_speed = 2.0;
+  sinusoid.loads = {0.0, 1.0};
+  sinusoid.columns = {"time", "acceleration"};
+  const double dt = 1e-3;
+  // The largest change of speed from one sample to the next: 5 / 11 on the ramp from -2 to
+  // 3 rad/s, and peak_speed w dt on the sinusoid.
+  for (const auto& [motion, largest_step] :
+       {std::pair{segments, 5.0 / 11.0}, std::pair{sinusoid, 2.0 * 2.0 * M_PI * dt}}) {
+    const Measurements data = GenerateMeasurements(PaperTable2Model(), motion, 0.0, 1);
+    const std::vector<double>& time = data.signals.at("time");
+    const std::vector<double>& acceleration = data.signals.at("acceleration");
+    ASSERT_GE(data.size(), 400u);  // 4 passes of 100 rows, or 6,600 of the sinusoid
+    for (std::size_t i = 1; i < data.size(); ++i) {
+      ASSERT_NEAR(time[i] - time[i - 1], dt, 1e-9) << i;  // no sample left out
+      ASSERT_LE(std::abs(data.speed[i] - data.speed[i - 1]), largest_step + 1e-12) << i;
+      // The recorded acceleration is the speed's own: at most one step's worth off.
+      ASSERT_LE(std::abs(data.speed[i] - data.speed[i - 1] - acceleration[i] * dt),
+                largest_step + 1e-12) << i;
+    }
+  }
+}
+
 TEST(SyntheticEffectsTest, HiddenEffectValuesReplaceTheDefaults) {
   const HiddenEffect ripple = ParseHiddenEffect("position-ripple:harmonics=3,ripple_a3=0.2");
   EXPECT_EQ(ripple.effect.harmonics, 3);

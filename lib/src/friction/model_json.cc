@@ -1,10 +1,16 @@
 #include "frictune/friction/model_json.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "frictune/data/nearest_names.h"
+#include "frictune/data/parse_number.h"
 
 namespace frictune {
 
@@ -112,6 +118,13 @@ ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
                                 "temperature (\"temperature:reference=T0\" in \"model\")");
   }
   const std::vector<std::string> names = result.model.ParameterNames();
+  for (const auto& [name, value] : params.items()) {
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    const std::string suggestion = DidYouMean(name, names);
+    throw std::invalid_argument(source + ": parameter '" + name + "' is not one of the model's (" +
+                                (suggestion.empty() ? "" : suggestion + " ") + "the model " +
+                                result.model.Description() + " has " + JoinText(names, ", ") + ")");
+  }
   result.params.resize(names.size());
   std::vector<bool> known(names.size(), false);
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -158,15 +171,26 @@ ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
                            " branch was not identified (null parameters); it mirrors the " +
                            (missing == 0 ? "negative" : "positive") + " branch");
   }
+  try {
+    layout.ValidateValues(result.params);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(source + ": " + error.what());
+  }
   return result;
 }
 
 nlohmann::json ReadJsonFile(const std::string& path) {
+  std::error_code status;
+  if (std::filesystem::is_directory(path, status)) {
+    throw std::invalid_argument(path + ": is a directory, not a file");
+  }
   std::ifstream file(path);
-  if (!file) throw std::invalid_argument(path + ": cannot open file");
+  if (!file) {
+    throw std::invalid_argument(path + ": cannot open file (" + std::strerror(errno) + ")");
+  }
   try {
     return nlohmann::json::parse(file);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // a syntax error, a number too large
     throw std::invalid_argument(path + ": not valid JSON (" + error.what() + ")");
   }
 }

@@ -104,12 +104,29 @@ void ParameterLayout::Validate(const ParameterBounds& bounds) const {
               << ", searched on a log scale), while " << lower << " was given";
       throw std::invalid_argument(message.str());
     }
-    if (lower < spec.minimum) {
-      message << "lower bound of " << spec.name << " must be >= " << spec.minimum << " ("
+    if (lower < spec.minimum || (spec.minimum_excluded && lower == spec.minimum)) {
+      message << "lower bound of " << spec.name << " must be "
+              << (spec.minimum_excluded ? "> " : ">= ") << spec.minimum << " ("
               << spec.meaning << "), while " << lower << " was given";
       throw std::invalid_argument(message.str());
     }
   }
+}
+
+void CheckValue(const ParameterSpec& spec, double value) {
+  const bool excluded = spec.minimum_excluded || spec.scale == SearchScale::kLog;
+  const double minimum =
+      spec.scale == SearchScale::kLog ? std::max(spec.minimum, 0.0) : spec.minimum;
+  if (std::isfinite(value) && (excluded ? value > minimum : value >= minimum)) return;
+  std::ostringstream message;
+  message << "parameter " << spec.name << " (" << spec.meaning << ") must be ";
+  if (minimum > -1e300) message << (excluded ? "> " : ">= ") << minimum << " and ";
+  message << "finite, while " << value << " was given";
+  throw std::invalid_argument(message.str());
+}
+
+void ParameterLayout::ValidateValues(const std::vector<double>& params) const {
+  for (int i = 0; i < size(); ++i) CheckValue(specs_[i], params[i]);
 }
 
 void ParameterLayout::ApplyBound(const std::string& assignment, ParameterBounds* bounds) const {

@@ -16,38 +16,56 @@ struct Motion {
   std::vector<double> speed, acceleration;
 };
 
-// Speed and acceleration at every sample of one pass of the motion.
+// The passes of a motion: one per payload and repeat.
+std::size_t PassesOf(const SyntheticMotion& m) {
+  return m.loads.size() * static_cast<std::size_t>(m.repeats);
+}
+
+// Speed and acceleration at every sample of the whole motion, its passes one after the
+// other. A pass of segments starts and ends at rest (after the last speed it ramps down as
+// it ramped up), and a sinusoid or triangle wave runs on through the passes, so that the
+// speed of a time-ordered log never jumps from one pass to the next. A sweep's constant
+// speeds are steady-state runs, with no motion between them.
 Motion Trace(const SyntheticMotion& m) {
   Motion trace;
   const double dt = m.sample_time;
+  const std::size_t passes = PassesOf(m);
   switch (m.kind) {
     case SyntheticMotion::Kind::kSweep:
-      for (double v : m.speeds) {
-        for (int k = 0; k < m.samples_per_speed; ++k) {
-          trace.speed.push_back(v);
-          trace.acceleration.push_back(0.0);
+      for (std::size_t pass = 0; pass < passes; ++pass) {
+        for (double v : m.speeds) {
+          for (int k = 0; k < m.samples_per_speed; ++k) {
+            trace.speed.push_back(v);
+            trace.acceleration.push_back(0.0);
+          }
         }
       }
       break;
     case SyntheticMotion::Kind::kSegments: {
       const int ramp = static_cast<int>(std::lround(m.ramp_time / dt));
-      double previous = 0.0;
-      for (double v : m.speeds) {
+      auto ramp_to = [&trace, ramp, dt](double from, double to) {
         for (int k = 1; k <= ramp; ++k) {
-          trace.speed.push_back(previous + (v - previous) * k / (ramp + 1));
-          trace.acceleration.push_back((v - previous) / ((ramp + 1) * dt));
+          trace.speed.push_back(from + (to - from) * k / (ramp + 1));
+          trace.acceleration.push_back((to - from) / ((ramp + 1) * dt));
         }
-        for (int k = 0; k < m.samples_per_speed; ++k) {
-          trace.speed.push_back(v);
-          trace.acceleration.push_back(0.0);
+      };
+      for (std::size_t pass = 0; pass < passes; ++pass) {
+        double previous = 0.0;
+        for (double v : m.speeds) {
+          ramp_to(previous, v);
+          for (int k = 0; k < m.samples_per_speed; ++k) {
+            trace.speed.push_back(v);
+            trace.acceleration.push_back(0.0);
+          }
+          previous = v;
         }
-        previous = v;
+        ramp_to(previous, 0.0);
       }
       break;
     }
     case SyntheticMotion::Kind::kSinusoid:
     case SyntheticMotion::Kind::kReversals: {
-      const long samples = std::max(1L, std::lround(m.duration / dt));
+      const long samples = std::max(1L, std::lround(m.duration / dt)) * static_cast<long>(passes);
       const double w = 2.0 * M_PI * m.frequency;
       for (long k = 0; k < samples; ++k) {
         // Half a sample late, so no sample falls on a zero crossing.
@@ -99,17 +117,15 @@ void Validate(const SyntheticMotion& m) {
 
 MotionSizes SizesOf(const SyntheticMotion& motion) {
   Validate(motion);
-  const Motion pass = Trace(motion);
+  const Motion trace = Trace(motion);
   MotionSizes sizes;
   double position = motion.start_position, low = position, high = position;
-  for (std::size_t repeat = 0; repeat < motion.loads.size() * motion.repeats; ++repeat) {
-    for (std::size_t k = 0; k < pass.speed.size(); ++k) {
-      sizes.max_speed = std::max(sizes.max_speed, std::abs(pass.speed[k]));
-      sizes.max_acceleration = std::max(sizes.max_acceleration, std::abs(pass.acceleration[k]));
-      position += pass.speed[k] * motion.sample_time;
-      low = std::min(low, position);
-      high = std::max(high, position);
-    }
+  for (std::size_t k = 0; k < trace.speed.size(); ++k) {
+    sizes.max_speed = std::max(sizes.max_speed, std::abs(trace.speed[k]));
+    sizes.max_acceleration = std::max(sizes.max_acceleration, std::abs(trace.acceleration[k]));
+    position += trace.speed[k] * motion.sample_time;
+    low = std::min(low, position);
+    high = std::max(high, position);
   }
   sizes.position_span = high - low;
   for (double load : motion.loads) sizes.max_load = std::max(sizes.max_load, load);
@@ -280,6 +296,7 @@ ParameterizedModel WithHiddenEffects(const ParameterizedModel& base,
     }
   }
   RequireSized(result);
+  result.model.Layout(DataScale{}).ValidateValues(result.params);
   return result;
 }
 
@@ -321,41 +338,37 @@ Measurements GenerateMeasurements(const ParameterizedModel& truth, const Synthet
     return std::find(columns.begin(), columns.end(), name) != columns.end();
   };
 
-  const Motion pass = Trace(motion);
-  const std::size_t passes = motion.loads.size() * static_cast<std::size_t>(motion.repeats);
-  const std::size_t total = pass.speed.size() * passes;
+  const Motion trace = Trace(motion);
+  const std::size_t total = trace.speed.size();
+  const std::size_t pass_length = total / PassesOf(motion);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   Measurements data;
   data.source = "synthetic";
   FrictionState<double> state;
   double position = motion.start_position;
-  std::size_t index = 0;
-  for (std::size_t run = 0; run < passes; ++run) {
-    const double load = motion.loads[run / motion.repeats];
-    for (std::size_t k = 0; k < pass.speed.size(); ++k, ++index) {
-      FrictionSample sample;
-      sample.speed = pass.speed[k];
-      sample.acceleration = pass.acceleration[k];
-      sample.time = index * motion.sample_time;
-      const double progress = total > 1 ? static_cast<double>(index) / (total - 1) : 0.0;
-      sample.temperature =
-          motion.temperature_start + (motion.temperature_end - motion.temperature_start) * progress;
-      sample.load = load;
-      sample.position = position;
-      position += sample.speed * motion.sample_time;
-      const double torque =
-          truth.model.Torque(truth.params.data(), sample, &state) + noise_sd * noise(rng);
-      if (sample.speed == 0.0) continue;
-      data.speed.push_back(sample.speed);
-      data.torque.push_back(torque);
-      data.line.push_back(0);
-      if (wants("time")) data.signals["time"].push_back(sample.time);
-      if (wants("position")) data.signals["position"].push_back(sample.position);
-      if (wants("temperature")) data.signals["temperature"].push_back(sample.temperature);
-      if (wants("load")) data.signals["load"].push_back(sample.load);
-      if (wants("acceleration")) data.signals["acceleration"].push_back(sample.acceleration);
-    }
+  for (std::size_t index = 0; index < total; ++index) {
+    FrictionSample sample;
+    sample.speed = trace.speed[index];
+    sample.acceleration = trace.acceleration[index];
+    sample.time = index * motion.sample_time;
+    const double progress = total > 1 ? static_cast<double>(index) / (total - 1) : 0.0;
+    sample.temperature =
+        motion.temperature_start + (motion.temperature_end - motion.temperature_start) * progress;
+    sample.load = motion.loads[index / pass_length / motion.repeats];
+    sample.position = position;
+    position += sample.speed * motion.sample_time;
+    const double torque =
+        truth.model.Torque(truth.params.data(), sample, &state) + noise_sd * noise(rng);
+    if (sample.speed == 0.0) continue;
+    data.speed.push_back(sample.speed);
+    data.torque.push_back(torque);
+    data.line.push_back(0);
+    if (wants("time")) data.signals["time"].push_back(sample.time);
+    if (wants("position")) data.signals["position"].push_back(sample.position);
+    if (wants("temperature")) data.signals["temperature"].push_back(sample.temperature);
+    if (wants("load")) data.signals["load"].push_back(sample.load);
+    if (wants("acceleration")) data.signals["acceleration"].push_back(sample.acceleration);
   }
   return data;
 }

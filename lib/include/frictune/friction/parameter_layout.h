@@ -33,8 +33,11 @@ struct ParameterSpec {
   // True when the torque is linear in this parameter once every non-linear parameter is
   // fixed: the separable solver solves these by linear least squares.
   bool linear = true;
-  // Physical limit that every bound must respect: value >= minimum (or > 0 on a log scale).
+  // Physical limit that every bound and value must respect: value >= minimum, or
+  // value > minimum when `minimum_excluded` (a period that divides), and > 0 on a log
+  // scale.
   double minimum = -1e300;
+  bool minimum_excluded = false;
   // True when zero is a physical value although `minimum` is 0 (a damping): the
   // uncertainty then judges the parameter by its interval alone, as an effect's
   // coefficient, not also against its value as a quantity that cannot vanish.
@@ -49,6 +52,10 @@ struct ParameterSpec {
   // "temperature" for a temperature coefficient; empty when the speed alone suffices.
   std::string needs_variation_of;
 };
+
+// Throws std::invalid_argument naming the parameter when `value` is not finite or lies
+// below its physical minimum (a model that cannot be evaluated with it).
+void CheckValue(const ParameterSpec& spec, double value);
 
 // The search box of a model's parameters, in the layout's order.
 struct ParameterBounds {
@@ -80,6 +87,8 @@ class ParameterLayout {
   // Throws std::invalid_argument naming the parameter whose bounds are not finite with
   // lower < upper, or that cross its physical minimum.
   void Validate(const ParameterBounds& bounds) const;
+  // CheckValue of every parameter of `params`.
+  void ValidateValues(const std::vector<double>& params) const;
   // Sets one parameter's bounds from "NAME=LOWER:UPPER" (the --bound option).
   void ApplyBound(const std::string& assignment, ParameterBounds* bounds) const;
 

@@ -21,6 +21,7 @@ std::vector<ParameterSpec> PositionRipple::Parameters(const Effect& effect,
   ParameterSpec period{"ripple_period", "rad", "period of the ripple in position",
                        ParameterGroup::kShared, SearchScale::kLinear, false};
   period.minimum = 0.0;
+  period.minimum_excluded = true;
   period.needs_variation_of = "position";
   if (scale.position_period > 0.0) {
     // A few periodogram bins either side of the peak: the bin width in period is P^2/span.
