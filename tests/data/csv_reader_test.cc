@@ -89,6 +89,11 @@ TEST(CsvReader, RejectsNanAndInfinity) {
   EXPECT_EQ(ErrorOf("speed,torque\n1,inf\n"), "run3.csv:2:2: 'inf' is not a finite number");
   EXPECT_EQ(ErrorOf("speed,torque\n1,1e999\n"),
             "run3.csv:2:2: '1e999' is out of the range of a double");
+  // Finite, but its square times the rows would overflow J_e to infinity or NaN.
+  EXPECT_EQ(ErrorOf("speed,torque\n1,2\n0.5,-1e200\n"),
+            "run3.csv:3:2: '-1e200' is too large: frictune squares the values and sums the "
+            "squares, so a value must lie within +-1e100 (rescale the column's unit)");
+  EXPECT_EQ(ErrorOf("speed,torque\n1,1e100\n-1,2\n"), "(no error)");
 }
 
 TEST(CsvReader, RejectsAnEmptyCell) {

@@ -10,5 +10,9 @@ void RequireFinite(const std::string& name, double value);
 void RequireAtLeast(const std::string& name, double value, double minimum);
 void RequireAbove(const std::string& name, double value, double minimum);
 void RequireInRange(const std::string& name, double value, double minimum, double maximum);
+// minimum < value < maximum.
+void RequireBetween(const std::string& name, double value, double minimum, double maximum);
+// minimum < value <= maximum.
+void RequireAboveAtMost(const std::string& name, double value, double minimum, double maximum);
 
 }  // namespace frictune

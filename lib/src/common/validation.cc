@@ -1,5 +1,6 @@
 #include "frictune/validation.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,9 +9,11 @@ namespace frictune {
 namespace {
 
 [[noreturn]] void Reject(const std::string& name, const std::string& requirement, double value) {
-  std::ostringstream message;
-  message << name << " must be " << requirement << ", while " << value << " was given";
-  throw std::invalid_argument(message.str());
+  // The value as typed, in the fewest digits that give it back: 1.0000001, not 1.
+  char digits[32];
+  char* end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+  throw std::invalid_argument(name + " must be " + requirement + ", while " +
+                              std::string(digits, static_cast<std::size_t>(end - digits)) + " was given");
 }
 
 std::string Bound(const char* relation, double bound) {
@@ -31,6 +34,22 @@ void RequireAtLeast(const std::string& name, double value, double minimum) {
 
 void RequireAbove(const std::string& name, double value, double minimum) {
   if (!(std::isfinite(value) && value > minimum)) Reject(name, Bound(">", minimum), value);
+}
+
+void RequireBetween(const std::string& name, double value, double minimum, double maximum) {
+  if (!(std::isfinite(value) && value > minimum && value < maximum)) {
+    std::ostringstream range;
+    range << "in (" << minimum << ", " << maximum << ")";
+    Reject(name, range.str(), value);
+  }
+}
+
+void RequireAboveAtMost(const std::string& name, double value, double minimum, double maximum) {
+  if (!(std::isfinite(value) && value > minimum && value <= maximum)) {
+    std::ostringstream range;
+    range << "in (" << minimum << ", " << maximum << "]";
+    Reject(name, range.str(), value);
+  }
 }
 
 void RequireInRange(const std::string& name, double value, double minimum, double maximum) {

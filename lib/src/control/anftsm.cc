@@ -12,7 +12,7 @@ AnftsmController::AnftsmController(const AnftsmSettings& settings, const Nominal
     : settings_(settings), model_(model), sample_time_s_(sample_time_s),
       estimate_(settings.initial_estimate) {
   const AnftsmSettings& s = settings;
-  RequireInRange("anftsm.a2", s.a2, 1.0 + 1e-9, 2.0 - 1e-9);
+  RequireBetween("anftsm.a2", s.a2, 1.0, 2.0);
   RequireAbove("anftsm.a1", s.a1, s.a2);
   RequireAbove("anftsm.k1", s.k1, 0.0);
   RequireAbove("anftsm.k2", s.k2, 0.0);

@@ -24,6 +24,11 @@ namespace {
 constexpr std::size_t kExcerptLength = 40;
 // Column names listed in a "the header has: ..." message before it says how many more.
 constexpr std::size_t kListedNames = 12;
+// The largest magnitude a cell may hold: the model and J_e (eq. 29) square speeds and
+// torques and sum the squares, and squares of residuals up to 1e100 (times any factor
+// of the model up to 1e50) summed over 1e8 rows stay below the largest double
+// (1.8e308), so no fit overflows to infinity or NaN.
+constexpr double kLargestMagnitude = 1e100;
 
 std::string Excerpt(std::string_view text) {
   if (text.size() <= kExcerptLength) return std::string(text);
@@ -147,6 +152,11 @@ double ParseCell(std::string_view cell, bool semicolons, DecimalMark* decimal,
   double value = 0.0;
   switch (ParseNumber(cell, &value)) {
     case NumberParse::kOk:
+      if (std::abs(value) > kLargestMagnitude) {
+        Fail(source, line, column,
+             Quote(typed) + " is too large: frictune squares the values and sums the squares, "
+                            "so a value must lie within +-1e100 (rescale the column's unit)");
+      }
       return value;
     case NumberParse::kOutOfRange:
       Fail(source, line, column, Quote(typed) + " is out of the range of a double");

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +49,10 @@ std::vector<CsvLine> SplitCsvText(const std::string& text) {
 }
 
 std::string ReadTextFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    ThrowDataError(path, 0, 0, "is a directory, not a file");
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     ThrowDataError(path, 0, 0, std::string("cannot open file (") + std::strerror(errno) + ")");
