@@ -128,6 +128,60 @@ TEST(Config, OverridesAndFilesRejectUnknownKeysAndWrongTypes) {
   EXPECT_THROW(ApplyConfigJson(wrong, "my.json", &config), std::invalid_argument);
 }
 
+// A whole number written as a JSON writer may put it (4.0, 1e3) is read as that number;
+// 2.5, a negative seed and an int beyond 2^31 are not whole numbers of their key.
+TEST(Config, WholeNumbersMayBeWrittenAsFloats) {
+  SimulationConfig config;
+  ApplyConfigJson(nlohmann::json::parse(R"({"control": {"substeps": 4.0},
+                                            "scenario": {"seed": 1e3}})"),
+                  "my.json", &config);
+  EXPECT_EQ(config.control.substeps, 4);
+  EXPECT_EQ(config.scenario.seed, 1000u);
+  for (const char* text : {R"({"control": {"substeps": 2.5}})", R"({"control": {"substeps": 3e9}})",
+                           R"({"scenario": {"seed": -1}})", R"({"scenario": {"seed": -1.0}})"}) {
+    EXPECT_THROW(ApplyConfigJson(nlohmann::json::parse(text), "my.json", &config),
+                 std::invalid_argument)
+        << text;
+  }
+}
+
+// frictune reads SI units only: a value whose "unit" names another is refused, not
+// misread as if it were in the SI unit; the SI unit itself, or none, reads.
+TEST(Config, AUnitOtherThanTheKeysIsRefused) {
+  SimulationConfig config;
+  try {
+    ApplyConfigJson(nlohmann::json::parse(R"({"plant": {"payload": {"value": 1, "unit": "g"}}})"),
+                    "my.json", &config);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(),
+                 "my.json: plant.payload is read in kg, while its \"unit\" says \"g\": give the "
+                 "value in kg (or leave \"unit\" out)");
+  }
+  ApplyConfigJson(nlohmann::json::parse(R"({"plant": {"payload": {"value": 1.5, "unit": "kg"},
+                                                      "arm_mass": {"value": 1.2}}})"),
+                  "my.json", &config);
+  EXPECT_EQ(config.plant.payload, 1.5);
+  EXPECT_EQ(config.plant.arm_mass, 1.2);
+}
+
+// Every key's unit is the one data/picking_manipulator.json gives it, so that the bundled
+// file, and any copy of it, reads.
+TEST(Config, TheBundledFileReadsWithItsUnits) {
+  SimulationConfig config;
+  const nlohmann::json file = ReadJsonFile(testing::SourcePath("data/picking_manipulator.json"));
+  std::size_t keys = 0;
+  for (const ConfigField& field : ConfigFields(config)) {
+    const std::string section = field.key.substr(0, field.key.find('.'));
+    const std::string name = field.key.substr(field.key.find('.') + 1);
+    ASSERT_TRUE(file.contains(section) && file.at(section).contains(name)) << field.key;
+    EXPECT_EQ(file.at(section).at(name).at("unit").get<std::string>(), field.unit) << field.key;
+    ++keys;
+  }
+  EXPECT_EQ(keys, 86u);
+  EXPECT_NO_THROW(ApplyConfigJson(file, "data/picking_manipulator.json", &config));
+}
+
 // Found by fuzzing (fuzz/corpus/command_line/regression_set_switching_not_utf8): a value
 // that is not UTF-8 made the message's JSON dump throw a JSON error instead of the
 // std::invalid_argument of a bad value, and a string setting kept it, so writing the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include "frictune/data/nearest_names.h"
@@ -49,10 +50,19 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
           }
           *target = value.get<double>();
         } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
-          if (!value.is_number_integer() || (std::is_same_v<T, std::uint64_t> && value.get<long long>() < 0)) {
-            RejectType(key, "a non-negative integer", seen);
+          // A whole number, also as a JSON writer may put it: 4.0, 1e3.
+          const double number = value.is_number() ? value.get<double>() : 0.5;
+          const double limit = std::is_same_v<T, int> ? 0x1p31 : 0x1p64;  // beyond the type
+          const bool whole =
+              value.is_number() && std::floor(number) == number && std::abs(number) < limit;
+          if (!whole) RejectType(key, "a whole number", seen);
+          const bool negative = value.is_number_float() ? number < 0.0
+                                                        : !value.is_number_unsigned() &&
+                                                              value.get<long long>() < 0;
+          if (std::is_same_v<T, std::uint64_t> && negative) {
+            RejectType(key, "a whole number >= 0", seen);
           }
-          *target = value.get<T>();
+          *target = value.is_number_integer() ? value.get<T>() : static_cast<T>(number);
         } else if constexpr (std::is_same_v<T, std::string>) {
           if (!value.is_string()) RejectType(key, "a string", seen);
           // The configuration is written back as JSON, which holds only UTF-8.
@@ -104,92 +114,92 @@ std::string UnknownKey(const std::string& key, const std::vector<ConfigField>& f
 
 std::vector<ConfigField> ConfigFields(SimulationConfig& c) {
   return {
-      {"plant.rotor_inertia", &c.plant.rotor_inertia},
-      {"plant.arm_mass", &c.plant.arm_mass},
-      {"plant.arm_length", &c.plant.arm_length},
-      {"plant.arm_center_of_mass", &c.plant.arm_center_of_mass},
-      {"plant.arm_inertia", &c.plant.arm_inertia},
-      {"plant.payload", &c.plant.payload},
-      {"plant.gravity", &c.plant.gravity},
-      {"drive.gear_ratio", &c.drive.gear_ratio},
-      {"drive.efficiency", &c.drive.efficiency},
-      {"drive.torque_constant", &c.drive.torque_constant},
-      {"drive.current_limit", &c.control.current_limit},
-      {"equilibrator.initial_pressure", &c.equilibrator.initial_pressure},
-      {"equilibrator.piston_area", &c.equilibrator.piston_area},
-      {"equilibrator.initial_gas_volume", &c.equilibrator.initial_gas_volume},
-      {"equilibrator.polytropic_index", &c.equilibrator.polytropic_index},
-      {"equilibrator.lever_arm", &c.equilibrator.lever_arm},
-      {"equilibrator.neutral_angle", &c.equilibrator.neutral_angle},
-      {"equilibrator.stroke", &c.equilibrator.stroke},
-      {"friction.model", &c.friction_model},
-      {"friction.compensation", &c.friction_compensation},
-      {"friction.unmodelled_effects", &c.friction_unmodelled_effects},
-      {"friction.zero_speed_band", &c.zero_speed_band},
-      {"friction.temperature", &c.friction_temperature},
-      {"control.sample_time", &c.control.sample_time},
-      {"control.substeps", &c.control.substeps},
-      {"sensor.kind", &c.sensor.kind},
-      {"sensor.resolution", &c.sensor.resolution},
-      {"sensor.noise_sd", &c.sensor.noise_sd},
-      {"sensor.speed_filter_time_constant", &c.sensor.speed_filter_time_constant},
-      {"controller.kind", &c.controller},
-      {"controller.nominal_payload", &c.nominal_payload},
-      {"anftsm.a1", &c.anftsm.a1},
-      {"anftsm.a2", &c.anftsm.a2},
-      {"anftsm.k1", &c.anftsm.k1},
-      {"anftsm.k2", &c.anftsm.k2},
-      {"anftsm.k", &c.anftsm.k},
-      {"anftsm.eta", &c.anftsm.eta},
-      {"anftsm.gamma", &c.anftsm.gamma},
-      {"anftsm.initial_estimate", &c.anftsm.initial_estimate},
-      {"anftsm.estimate_limit", &c.anftsm.estimate_limit},
-      {"anftsm.adaptation_dead_zone", &c.anftsm.adaptation_dead_zone},
-      {"anftsm.switching", &c.anftsm.switching.kind},
-      {"anftsm.boundary_layer", &c.anftsm.switching.boundary_layer},
-      {"smc.lambda", &c.smc.lambda},
-      {"smc.k", &c.smc.k},
-      {"smc.switching_gain", &c.smc.switching.gain},
-      {"smc.eta", &c.smc.switching.eta},
-      {"smc.switching", &c.smc.switching.function.kind},
-      {"smc.boundary_layer", &c.smc.switching.function.boundary_layer},
-      {"tsm.alpha", &c.tsm.alpha},
-      {"tsm.q", &c.tsm.q},
-      {"tsm.p", &c.tsm.p},
-      {"tsm.switching_gain", &c.tsm.switching.gain},
-      {"tsm.eta", &c.tsm.switching.eta},
-      {"tsm.error_floor", &c.tsm.error_floor},
-      {"tsm.switching", &c.tsm.switching.function.kind},
-      {"tsm.boundary_layer", &c.tsm.switching.function.boundary_layer},
-      {"ntsm.beta", &c.ntsm.beta},
-      {"ntsm.p", &c.ntsm.p},
-      {"ntsm.q", &c.ntsm.q},
-      {"ntsm.switching_gain", &c.ntsm.switching.gain},
-      {"ntsm.eta", &c.ntsm.switching.eta},
-      {"ntsm.switching", &c.ntsm.switching.function.kind},
-      {"ntsm.boundary_layer", &c.ntsm.switching.function.boundary_layer},
-      {"pid.kp", &c.pid.kp},
-      {"pid.ki", &c.pid.ki},
-      {"pid.kd", &c.pid.kd},
-      {"reference.kind", &c.reference.kind},
-      {"reference.amplitude", &c.reference.amplitude},
-      {"reference.angular_frequency", &c.reference.angular_frequency},
-      {"reference.offset", &c.reference.offset},
-      {"reference.start_time", &c.reference.start_time},
-      {"reference.move_time", &c.reference.move_time},
-      {"disturbance.kind", &c.disturbance.kind},
-      {"disturbance.step_torque", &c.disturbance.step_torque},
-      {"disturbance.step_time", &c.disturbance.step_time},
-      {"disturbance.sine_amplitude", &c.disturbance.sine_amplitude},
-      {"disturbance.sine_frequency", &c.disturbance.sine_frequency},
-      {"disturbance.noise_sd", &c.disturbance.noise_sd},
-      {"disturbance.noise_bandwidth", &c.disturbance.noise_bandwidth},
-      {"metrics.tolerance", &c.metrics.tolerance},
-      {"metrics.steady_start", &c.metrics.steady_start},
-      {"scenario.duration", &c.scenario.duration},
-      {"scenario.initial_angle", &c.scenario.initial_angle},
-      {"scenario.initial_speed", &c.scenario.initial_speed},
-      {"scenario.seed", &c.scenario.seed},
+      {"plant.rotor_inertia", "kg*m^2", &c.plant.rotor_inertia},
+      {"plant.arm_mass", "kg", &c.plant.arm_mass},
+      {"plant.arm_length", "m", &c.plant.arm_length},
+      {"plant.arm_center_of_mass", "m", &c.plant.arm_center_of_mass},
+      {"plant.arm_inertia", "kg*m^2", &c.plant.arm_inertia},
+      {"plant.payload", "kg", &c.plant.payload},
+      {"plant.gravity", "m/s^2", &c.plant.gravity},
+      {"drive.gear_ratio", "-", &c.drive.gear_ratio},
+      {"drive.efficiency", "-", &c.drive.efficiency},
+      {"drive.torque_constant", "N*m/A", &c.drive.torque_constant},
+      {"drive.current_limit", "A", &c.control.current_limit},
+      {"equilibrator.initial_pressure", "Pa", &c.equilibrator.initial_pressure},
+      {"equilibrator.piston_area", "m^2", &c.equilibrator.piston_area},
+      {"equilibrator.initial_gas_volume", "m^3", &c.equilibrator.initial_gas_volume},
+      {"equilibrator.polytropic_index", "-", &c.equilibrator.polytropic_index},
+      {"equilibrator.lever_arm", "m", &c.equilibrator.lever_arm},
+      {"equilibrator.neutral_angle", "rad", &c.equilibrator.neutral_angle},
+      {"equilibrator.stroke", "m", &c.equilibrator.stroke},
+      {"friction.model", "-", &c.friction_model},
+      {"friction.compensation", "-", &c.friction_compensation},
+      {"friction.unmodelled_effects", "-", &c.friction_unmodelled_effects},
+      {"friction.zero_speed_band", "rad/s", &c.zero_speed_band},
+      {"friction.temperature", "degC", &c.friction_temperature},
+      {"control.sample_time", "s", &c.control.sample_time},
+      {"control.substeps", "-", &c.control.substeps},
+      {"sensor.kind", "-", &c.sensor.kind},
+      {"sensor.resolution", "rad", &c.sensor.resolution},
+      {"sensor.noise_sd", "rad", &c.sensor.noise_sd},
+      {"sensor.speed_filter_time_constant", "s", &c.sensor.speed_filter_time_constant},
+      {"controller.kind", "-", &c.controller},
+      {"controller.nominal_payload", "kg", &c.nominal_payload},
+      {"anftsm.a1", "-", &c.anftsm.a1},
+      {"anftsm.a2", "-", &c.anftsm.a2},
+      {"anftsm.k1", "1/rad", &c.anftsm.k1},
+      {"anftsm.k2", "s^1.5/rad^0.5", &c.anftsm.k2},
+      {"anftsm.k", "1/s^2", &c.anftsm.k},
+      {"anftsm.eta", "rad/s^2", &c.anftsm.eta},
+      {"anftsm.gamma", "1/s^4", &c.anftsm.gamma},
+      {"anftsm.initial_estimate", "rad/s^2", &c.anftsm.initial_estimate},
+      {"anftsm.estimate_limit", "rad/s^2", &c.anftsm.estimate_limit},
+      {"anftsm.adaptation_dead_zone", "rad", &c.anftsm.adaptation_dead_zone},
+      {"anftsm.switching", "-", &c.anftsm.switching.kind},
+      {"anftsm.boundary_layer", "rad", &c.anftsm.switching.boundary_layer},
+      {"smc.lambda", "1/s", &c.smc.lambda},
+      {"smc.k", "1/s", &c.smc.k},
+      {"smc.switching_gain", "rad/s^2", &c.smc.switching.gain},
+      {"smc.eta", "rad/s^2", &c.smc.switching.eta},
+      {"smc.switching", "-", &c.smc.switching.function.kind},
+      {"smc.boundary_layer", "rad/s", &c.smc.switching.function.boundary_layer},
+      {"tsm.alpha", "rad^(2/7)/s", &c.tsm.alpha},
+      {"tsm.q", "-", &c.tsm.q},
+      {"tsm.p", "-", &c.tsm.p},
+      {"tsm.switching_gain", "rad/s^2", &c.tsm.switching.gain},
+      {"tsm.eta", "rad/s^2", &c.tsm.switching.eta},
+      {"tsm.error_floor", "rad", &c.tsm.error_floor},
+      {"tsm.switching", "-", &c.tsm.switching.function.kind},
+      {"tsm.boundary_layer", "rad/s", &c.tsm.switching.function.boundary_layer},
+      {"ntsm.beta", "rad^(2/3) s^(-5/3)", &c.ntsm.beta},
+      {"ntsm.p", "-", &c.ntsm.p},
+      {"ntsm.q", "-", &c.ntsm.q},
+      {"ntsm.switching_gain", "rad/s^2", &c.ntsm.switching.gain},
+      {"ntsm.eta", "rad/s^2", &c.ntsm.switching.eta},
+      {"ntsm.switching", "-", &c.ntsm.switching.function.kind},
+      {"ntsm.boundary_layer", "rad", &c.ntsm.switching.function.boundary_layer},
+      {"pid.kp", "1/s^2", &c.pid.kp},
+      {"pid.ki", "1/s^3", &c.pid.ki},
+      {"pid.kd", "1/s", &c.pid.kd},
+      {"reference.kind", "-", &c.reference.kind},
+      {"reference.amplitude", "rad", &c.reference.amplitude},
+      {"reference.angular_frequency", "rad/s", &c.reference.angular_frequency},
+      {"reference.offset", "rad", &c.reference.offset},
+      {"reference.start_time", "s", &c.reference.start_time},
+      {"reference.move_time", "s", &c.reference.move_time},
+      {"disturbance.kind", "-", &c.disturbance.kind},
+      {"disturbance.step_torque", "N*m", &c.disturbance.step_torque},
+      {"disturbance.step_time", "s", &c.disturbance.step_time},
+      {"disturbance.sine_amplitude", "N*m", &c.disturbance.sine_amplitude},
+      {"disturbance.sine_frequency", "Hz", &c.disturbance.sine_frequency},
+      {"disturbance.noise_sd", "N*m", &c.disturbance.noise_sd},
+      {"disturbance.noise_bandwidth", "Hz", &c.disturbance.noise_bandwidth},
+      {"metrics.tolerance", "rad", &c.metrics.tolerance},
+      {"metrics.steady_start", "s", &c.metrics.steady_start},
+      {"scenario.duration", "s", &c.scenario.duration},
+      {"scenario.initial_angle", "rad", &c.scenario.initial_angle},
+      {"scenario.initial_speed", "rad/s", &c.scenario.initial_speed},
+      {"scenario.seed", "-", &c.scenario.seed},
   };
 }
 
@@ -225,6 +235,15 @@ void ApplyConfigJson(const nlohmann::json& json, const std::string& source,
       if (documented && !entry.contains("value")) {
         throw std::invalid_argument(source + ": " + key + " has no \"value\"");
       }
+      // frictune reads SI units only: a value in another unit would be misread, not
+      // converted.
+      if (documented && entry.contains("unit") &&
+          !(entry.at("unit").is_string() && entry.at("unit").get<std::string>() == field->unit)) {
+        throw std::invalid_argument(source + ": " + key + " is read in " + field->unit +
+                                    ", while its \"unit\" says " + entry.at("unit").dump() +
+                                    ": give the value in " + field->unit +
+                                    " (or leave \"unit\" out)");
+      }
       if (section == "friction") config->friction_resolved = false;
       try {
         Assign(*field, documented ? entry.at("value") : entry);
@@ -259,6 +278,13 @@ JointFriction FrictionFrom(const std::string& source, const SimulationConfig& co
   } else if (source == "paper-table2") {
     friction.model = PaperTable2Model();
   } else {
+    // A slip of a preset's name is not a missing file.
+    std::error_code error;
+    const std::string suggestion = DidYouMean(source, {"paper-table2", "none", "off"});
+    if (!suggestion.empty() && !std::filesystem::exists(source, error)) {
+      throw std::invalid_argument(source + ": cannot open file (" + suggestion +
+                                  " a fit JSON, or paper-table2, none or off)");
+    }
     friction.model = ParameterizedModelFromJson(ReadJsonFile(source), source);
   }
   return friction;

@@ -1,5 +1,8 @@
 #include "frictune/sim/simulation.h"
 
+#include <unistd.h>
+
+#include <sstream>
 #include <stdexcept>
 
 #include "frictune/control/anftsm.h"
@@ -87,7 +90,25 @@ void RunClosedLoop(const SimulationConfig& given, const Simulator::SampleSink& s
 }  // namespace
 
 SimulationResult Simulate(const SimulationConfig& config) {
+  // Every sample is kept: a run whose samples would fill half the machine's memory is
+  // refused before it starts, rather than ending in an allocation failure.
+  const double samples =
+      static_cast<double>(Simulator::Periods(config.scenario.duration, config.control.sample_time)) +
+      1.0;
+  const double bytes = samples * sizeof(TrajectorySample);
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
+                        static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (memory > 0.0 && bytes > 0.5 * memory) {
+    std::ostringstream message;
+    message << "scenario.duration = " << config.scenario.duration
+            << " s at control.sample_time = " << config.control.sample_time << " s is "
+            << samples << " samples, whose trajectory (" << bytes / 1e9
+            << " GB) would take over half this machine's memory (" << memory / 1e9
+            << " GB): shorten the run or lengthen the sample time";
+    throw std::invalid_argument(message.str());
+  }
   SimulationResult result;
+  result.trajectory.reserve(static_cast<std::size_t>(samples));
   MetricsAccumulator metrics(config.metrics);
   RunClosedLoop(config,
                 [&](const TrajectorySample& sample) {

@@ -61,10 +61,12 @@ Simulator::Simulator(const Manipulator& plant, const Disturbance& disturbance,
   const double stiffness = step * plant.friction().StictionSlope() / plant.Inertia();
   if (stiffness > kRk4StableStep) {
     std::ostringstream message;
-    message << "control.substeps = " << settings.substeps << " gives an RK4 step of " << step
+    message << "control.substeps = " << settings.substeps << " at control.sample_time = "
+            << settings.sample_time << " s gives an RK4 step of " << step
             << " s, too long for the friction's stiction slope (h * slope / J = " << stiffness
             << " > " << kRk4StableStep
-            << "): raise control.substeps or friction.zero_speed_band";
+            << "): raise control.substeps, shorten control.sample_time or widen "
+               "friction.zero_speed_band";
     throw std::invalid_argument(message.str());
   }
 }
@@ -75,26 +77,15 @@ Simulator::State Simulator::Derivative(double time, const State& state, double c
           plant_.Acceleration(state[0], state[1], current, disturbance_.Torque(time), friction)};
 }
 
-long Simulator::Periods(double duration) const {
+long Simulator::Periods(double duration, double sample_time) {
   RequireAbove("scenario.duration", duration, 0.0);
-  return std::max(1L, std::lround(duration / settings_.sample_time));
-}
-
-Trajectory Simulator::Run(Controller& controller, Encoder& encoder, const State& initial,
-                          double duration) const {
-  Trajectory trajectory;
-  trajectory.reserve(Periods(duration) + 1);
-  Stream(controller, encoder, initial, duration, [&trajectory](const TrajectorySample& sample) {
-    trajectory.push_back(sample);
-    return true;
-  });
-  return trajectory;
+  return std::max(1L, std::lround(duration / sample_time));
 }
 
 void Simulator::Stream(Controller& controller, Encoder& encoder, const State& initial,
                        double duration, const SampleSink& sink) const {
   const double ts = settings_.sample_time;
-  const long periods = Periods(duration);
+  const long periods = Periods(duration, ts);
   const double h = ts / settings_.substeps;
   // LuGre's bristle state, held within each RK4 step and advanced after it.
   FrictionState<double> friction;

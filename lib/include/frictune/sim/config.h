@@ -78,6 +78,7 @@ struct SimulationConfig {
 // One setting by its dotted key, e.g. "plant.payload".
 struct ConfigField {
   std::string key;
+  std::string unit;  // SI, as data/picking_manipulator.json writes it; "-" for none
   std::variant<double*, int*, std::uint64_t*, std::string*, SwitchingFunction::Kind*> target;
 };
 std::vector<ConfigField> ConfigFields(SimulationConfig& config);

@@ -49,17 +49,18 @@ class Simulator {
   // joint's travel, while e^2 integrated over a run stays far from overflow.
   static constexpr double kDivergedAngle = 1e6;
 
-  // Runs from `initial` for `duration` [s] (rounded to whole periods); returns one sample
-  // per period, the last at the end. Throws SimulationDiverged at the first sample with a
-  // value that is not finite or an angle beyond kDivergedAngle, so no NaN or Inf leaves.
-  Trajectory Run(Controller& controller, Encoder& encoder, const State& initial,
-                 double duration) const;
-
   // Receives each sample as it is made; returning false ends the run there.
   using SampleSink = std::function<bool(const TrajectorySample&)>;
-  // The run of Run() with the samples handed to `sink` instead of kept.
+  // Runs from `initial` for `duration` [s] (rounded to whole periods), handing `sink` one
+  // sample per period, Periods() + 1 in all, the last at the end. Throws
+  // SimulationDiverged at the first sample with a value that is not finite or an angle
+  // beyond kDivergedAngle, so no NaN or Inf leaves.
   void Stream(Controller& controller, Encoder& encoder, const State& initial,
               double duration, const SampleSink& sink) const;
+
+  // Whole periods of `sample_time` in `duration` [s], at least one; throws for a duration
+  // not > 0.
+  static long Periods(double duration, double sample_time);
 
   // Plant derivative with the current held: (theta', theta''), with LuGre's state where
   // the friction has one.
@@ -67,9 +68,6 @@ class Simulator {
                    const FrictionState<double>* friction = nullptr) const;
 
  private:
-  // Whole control periods in `duration` [s], at least one; throws for a duration not > 0.
-  long Periods(double duration) const;
-
   Manipulator plant_;
   Disturbance disturbance_;
   ReferenceSettings reference_;
