@@ -1,6 +1,7 @@
 #include "frictune/diagnose/diagnosis_json.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "frictune/friction/model_json.h"
 
@@ -119,17 +120,16 @@ nlohmann::json DiagnosisToJson(const Diagnosis& d) {
 }
 
 nlohmann::json DiagnosisStepsToJson(const std::vector<Diagnosis>& steps) {
-  nlohmann::json json;
+  if (steps.empty()) throw std::invalid_argument("a diagnosis of no steps");
+  nlohmann::json json = DiagnosisToJson(steps.front());
   json["steps"] = nlohmann::json::array();
   json["missing_effects"] = nlohmann::json::array();
   for (const Diagnosis& d : steps) {
     json["steps"].push_back(DiagnosisToJson(d));
     if (d.missing_effect) json["missing_effects"].push_back(*d.missing_effect);
   }
-  if (!steps.empty()) {
-    WriteModelJson(steps.back().model_after, &json);
-    json["remaining_structure"] = steps.back().remaining_structure;
-  }
+  WriteModelJson(steps.back().model_after, &json);
+  json["remaining_structure"] = steps.back().remaining_structure;
   return json;
 }
 

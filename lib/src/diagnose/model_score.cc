@@ -61,7 +61,8 @@ ModelScore ScoreInSample(const ModelData& data, const FrictionModel& model, cons
     const bool from_global = !start || objective.Cost(global.data()) < objective.Cost(start->data());
     problem.start = from_global ? &global : start;
     score.fit = ceres.Identify(problem);
-    score.method = from_global ? "separable on every " + std::to_string(stride) + "th row, then ceres"
+    score.method = from_global ? "separable on one row in " + std::to_string(stride) +
+                                     ", then ceres"
                                : "ceres from the current fit";
   } else {
     score.fit = ceres.Identify(problem);

@@ -16,8 +16,11 @@ namespace frictune {
 // `unexplained`, `notes`.
 nlohmann::json DiagnosisToJson(const Diagnosis& diagnosis);
 
-// The steps of DiagnoseUntilComplete: {"steps": [...], "model": final effect names,
-// "missing_effects": the effects found in order, "remaining_structure": of the last step}.
+// The steps of DiagnoseUntilComplete (at least one): the first step's diagnosis, as
+// DiagnosisToJson writes it (so `base`, `candidates` and `missing_effect` are those of the
+// model diagnosed first), with the loop summed up beside it: "steps" [every step's
+// diagnosis], "missing_effects" (the effects found, in order), "model" (the final effect
+// names) and "remaining_structure" (of the last step).
 nlohmann::json DiagnosisStepsToJson(const std::vector<Diagnosis>& steps);
 
 }  // namespace frictune
