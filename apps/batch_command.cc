@@ -212,7 +212,7 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
       }
     }
     options->resolved_shard = ResolveShard(options->shard);
-    CheckMethods("--method", {options->method}, options->settings.pipeline);
+    CheckMethods("--method", {options->method}, options->settings);
     // A misspelt bound would otherwise fail every joint of the fleet, one record at a time.
     const FrictionModel model(options->settings.effects.empty()
                                   ? std::vector<Effect>{}
@@ -226,6 +226,9 @@ void AddBatchCommand(CLI::App& app, Runner* runner) {
         throw CLI::ValidationError("--bound " + assignment, error.what());
       }
     }
+    // The seed decides nothing of a deterministic method's result: a new --seed leaves
+    // its records current.
+    command->get_option("--seed")->configurable(diagnose || MethodsUseSeed({options->method}));
     options->canonical = command->config_to_str(/*default_also=*/true);
     *runner = [options] { return RunBatchCommand(*options); };
   });

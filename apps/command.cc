@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
@@ -39,7 +40,8 @@ void SetCommandLine(int argc, char** argv) {
 void AddReportOption(CLI::App& command, std::string* path) {
   command.add_option("--report", *path,
                      "Also write an interactive HTML report to FILE.html (self-contained,\n"
-                     "opens offline; 'frictune report' renders one from a saved --json)");
+                     "opens offline; 'frictune report' renders one from a saved --json)")
+      ->check(OutputFile());
 }
 
 void WriteResult(const std::string& kind, const std::string& input, nlohmann::json result,
@@ -121,6 +123,25 @@ CLI::Validator OneOf(const std::vector<std::string>& choices) {
                (suggestion.empty() ? "" : "; " + suggestion);
       },
       "{" + JoinText(choices, ",") + "}");
+}
+
+CLI::Validator OutputFile() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::filesystem::path path(text);
+        std::error_code error;
+        if (std::filesystem::is_directory(path, error)) {
+          return "is a folder, while a file to write is expected ('" + text + "' was given)";
+        }
+        const std::filesystem::path folder =
+            path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+        if (!std::filesystem::is_directory(folder, error)) {
+          return "its folder " + folder.string() + " does not exist, while '" + text +
+                 "' was given";
+        }
+        return "";
+      },
+      "FILE");
 }
 
 void AddDriveOptions(CLI::App& command, Drive* drive) {

@@ -72,6 +72,11 @@ inline constexpr std::uint64_t kLargestUint64 = std::numeric_limits<std::uint64_
 // you mean anftsm?". --help shows the words as CLI::IsMember does, {anftsm,smc,...}.
 CLI::Validator OneOf(const std::vector<std::string>& choices);
 
+// The rule of an option naming a file to write, checked while parsing so that a long run
+// does not end in "cannot write": "--json: its folder /no/such does not exist, while
+// '/no/such/fit.json' was given". The file itself need not exist; a folder is refused.
+CLI::Validator OutputFile();
+
 // --gear-ratio, --efficiency and --torque-constant, for commands that read current.
 void AddDriveOptions(CLI::App& command, Drive* drive);
 

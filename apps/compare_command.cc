@@ -70,8 +70,7 @@ void AddCompareCommand(CLI::App& app, Runner* runner) {
     } catch (const std::invalid_argument& error) {
       throw CLI::ValidationError("--methods", error.what());
     }
-    CheckOptionsApply(*command, methods, options->settings);
-    CheckMethods("--methods", methods, options->settings.pipeline);
+    CheckOptionsApply(*command, "--methods", methods, options->settings);
     *runner = [options] { return RunCompare(*options); };
   });
 }

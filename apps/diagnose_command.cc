@@ -43,7 +43,8 @@ void PrintScore(const char* label, const ModelScore& score) {
 void PrintDiagnosis(const Diagnosis& d) {
   PrintScore("The fit: ", d.current);
   const auto& signals = d.structure.signals;
-  std::cout << "\nWhere it fails (" << signals.size() << " tests, each at p < "
+  std::cout << "\nWhere it fails (" << signals.size()
+            << (signals.size() == 1 ? " test, at p < " : " tests, each at p < ")
             << Num(d.structure.alpha_per_test, "%.2g") << "):\n";
   if (!d.structure.Any()) std::cout << "  nowhere: no test finds structure in the residuals\n";
   for (const SignalStructure& s : signals) {
@@ -111,7 +112,7 @@ int RunDiagnose(const DiagnoseSettings& settings) {
   std::cout << "frictune diagnose: " << data.source << " (" << data.size() << " rows: " << data.CountPositive()
             << " positive, " << data.CountNegative() << " negative speeds)\n";
   Progress progress(!settings.quiet);
-  nlohmann::json json, report;
+  nlohmann::json json;
   if (settings.automatic) {
     int index = 0;
     progress.Update("diagnose step 1: " + model.Description());
@@ -127,11 +128,9 @@ int RunDiagnose(const DiagnoseSettings& settings) {
               << steps.back().model_after.Description() << ", RMS " << Num(steps.front().current.rms) << " -> "
               << Num(steps.back().rms_after) << " N*m"
               << (steps.back().remaining_structure ? "; structure remains" : "; no structure remains") << '\n';
-    json = DiagnosisStepsToJson(steps);
     // The report shows the first step: where the model first fails and what was found.
-    nlohmann::json first = DiagnosisToJson(steps.front());
-    AddDiagnosisCurves(steps.front(), data, &first);
-    report = first;
+    json = DiagnosisStepsToJson(steps);
+    AddDiagnosisCurves(steps.front(), data, &json);
   } else {
     progress.Update("diagnose: fitting " + model.Description() + " and every candidate");
     const Diagnosis d = Diagnose(data, model, settings.options);
@@ -140,11 +139,9 @@ int RunDiagnose(const DiagnoseSettings& settings) {
     PrintDiagnosis(d);
     json = DiagnosisToJson(d);
     AddDiagnosisCurves(d, data, &json);
-    report = json;
   }
   json["seed"] = settings.options.structure.seed;
-  WriteResult("diagnose", data.source, json, settings.json_path, "");
-  if (!settings.report_path.empty()) WriteResult("diagnose", data.source, report, "", settings.report_path);
+  WriteResult("diagnose", data.source, json, settings.json_path, settings.report_path);
   return 0;
 }
 
@@ -180,7 +177,8 @@ void AddDiagnoseCommand(CLI::App& app, Runner* runner) {
       ->check(WholeNumber(0, kLargestInt))
       ->capture_default_str();
   AddDriveOptions(*command, &settings->drive);
-  command->add_option("--json", settings->json_path, "Also write the diagnosis as JSON to FILE");
+  command->add_option("--json", settings->json_path, "Also write the diagnosis as JSON to FILE")
+      ->check(OutputFile());
   AddReportOption(*command, &settings->report_path);
   command->add_flag("--quiet", settings->quiet, "No progress line on stderr");
   command->callback([settings, runner] { *runner = [settings] { return RunDiagnose(*settings); }; });

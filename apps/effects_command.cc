@@ -115,7 +115,8 @@ void AddEffectsCommand(CLI::App& app, Runner* runner) {
   command->add_option("--data", options->data_path, "Show the default bounds for this CSV")
       ->check(CLI::ExistingFile);
   AddDriveOptions(*command, &options->drive);
-  command->add_option("--json", options->json_path, "Also write the list as JSON");
+  command->add_option("--json", options->json_path, "Also write the list as JSON")
+      ->check(OutputFile());
   command->callback([options, runner] { *runner = [options] { return RunEffects(*options); }; });
 }
 

@@ -106,21 +106,30 @@ CLI::Validator Checked(const std::string& what, Parse parse) {
       what);
 }
 
-// The model's parameters that need a signal the generated data hold constant.
+// The model's parameters that need a signal the generated data hold constant. The
+// acceleration, when only time is written, is the motion's: zero throughout a sweep.
 std::vector<std::string> UndeterminedWarnings(const ParameterizedModel& truth,
-                                              const Measurements& data) {
+                                              const Measurements& data, const MotionSizes& sizes) {
   std::vector<std::string> warnings;
   const ParameterLayout layout = truth.model.Layout(DataScale{});
   std::vector<std::string> reported;
   for (const ParameterSpec& spec : layout.specs()) {
     const std::string& signal = spec.needs_variation_of;
+    if (signal.empty() || std::count(reported.begin(), reported.end(), signal)) continue;
     const auto found = data.signals.find(signal);
-    if (signal.empty() || found == data.signals.end() || found->second.empty()) continue;
-    const auto [low, high] = std::minmax_element(found->second.begin(), found->second.end());
-    if (*low != *high || std::count(reported.begin(), reported.end(), signal)) continue;
+    bool constant = signal == "acceleration" && sizes.max_acceleration == 0.0;
+    if (found != data.signals.end() && !found->second.empty()) {
+      const auto [low, high] = std::minmax_element(found->second.begin(), found->second.end());
+      constant = *low == *high;
+    }
+    if (!constant) continue;
     reported.push_back(signal);
     warnings.push_back(signal + " is constant in the generated data, so an identifier cannot " +
-                       "determine the parameters that need it to vary (e.g. " + spec.name + ")");
+                       "determine the parameters that need it to vary (e.g. " + spec.name + ")" +
+                       (signal == "acceleration"
+                            ? ", and they add nothing to its torque; a time-ordered motion "
+                              "(--motion segments, sinusoid or reversals) accelerates"
+                            : ""));
   }
   return warnings;
 }
@@ -149,9 +158,10 @@ int RunGenerate(GenerateOptions options) {
   }
   std::vector<HiddenEffect> hidden;
   for (const std::string& effect : options.effects) hidden.push_back(ParseHiddenEffect(effect));
-  const ParameterizedModel truth = WithHiddenEffects(base, hidden, SizesOf(motion));
+  const MotionSizes sizes = SizesOf(motion);
+  const ParameterizedModel truth = WithHiddenEffects(base, hidden, sizes);
   Measurements data = GenerateMeasurements(truth, motion, options.noise_sd, options.seed);
-  PrintWarnings(UndeterminedWarnings(truth, data));
+  PrintWarnings(UndeterminedWarnings(truth, data, sizes));
 
   std::vector<std::string> comments;
   comments.push_back("synthetic " + options.motion + " made by frictune generate");
@@ -227,7 +237,9 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       "parameters not given take the sizes a real drive would show, scaled to the base\n"
       "parameters and the motion ('frictune effects' lists names, parameters, options).\n"
       "Motions: sweep (constant speeds, the paper's experiment), segments (the same speeds\n"
-      "joined by ramps, a time-ordered log), sinusoid and reversals (a slow triangle wave).\n"
+      "joined by ramps, from rest and back to rest, a time-ordered log), sinusoid and\n"
+      "reversals (a slow triangle wave); the passes of --loads and --repeats follow one\n"
+      "another without a jump in speed.\n"
       "Columns written: speed, torque, the columns the effects need and --columns; without\n"
       "--columns also time (any motion but sweep), temperature (--temperature) and load\n"
       "(--loads).\n\n"
@@ -339,9 +351,12 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
       ->check(OneOf({"torque", "current"}))
       ->capture_default_str();
   AddDriveOptions(*command, &options->drive);
-  command->add_option("-o,--output", options->output_path, "Output CSV")->required();
+  command->add_option("-o,--output", options->output_path, "Output CSV")
+      ->required()
+      ->check(OutputFile());
   command->add_option("--json", options->json_path,
-                      "Also write what was generated (model, parameters, motion, noise, seed)");
+                      "Also write what was generated (model, parameters, motion, noise, seed)")
+      ->check(OutputFile());
   command->callback([command, options, runner, speeds, samples, ramp, duration, peak, frequency] {
     if (command->get_option("--seed")->count() > 0 && options->noise_sd == 0.0) {
       std::cerr << "warning: --seed changes only noisy sweeps (--noise > 0): ignored\n";
@@ -366,6 +381,22 @@ void AddGenerateCommand(CLI::App& app, Runner* runner) {
                                                            "' does not apply to --motion " +
                                                            options->motion);
       }
+    }
+    // Effects that cannot make one model (one named twice), and values a model cannot be
+    // evaluated with (a ripple of period 0), are usage errors too.
+    try {
+      std::vector<HiddenEffect> hidden;
+      std::vector<Effect> effects;
+      for (const std::string& effect : options->effects) {
+        hidden.push_back(ParseHiddenEffect(effect));
+        effects.push_back(hidden.back().effect);
+      }
+      const ParameterLayout layout = FrictionModel(effects).Layout(DataScale{});
+      for (const HiddenEffect& item : hidden) {
+        for (const auto& [name, value] : item.values) CheckValue(layout[layout.IndexOf(name)], value);
+      }
+    } catch (const std::invalid_argument& error) {
+      throw CLI::ValidationError("--effect", error.what());
     }
     *runner = [options] { return RunGenerate(*options); };
   });

@@ -8,6 +8,7 @@
 #include "frictune/data/csv_reader.h"
 #include "frictune/data/csv_text.h"
 #include "frictune/identify/bounds.h"
+#include "frictune/identify/separable_identifier.h"
 
 namespace frictune::cli {
 namespace {
@@ -57,7 +58,8 @@ std::string JoinQuoted(const std::vector<std::string>& methods) {
 
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings) {
   command.add_option("DATA.csv", settings->data_path, "Measurement CSV")->required();
-  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE");
+  command.add_option("--json", settings->json_path, "Also write the result as JSON to FILE")
+      ->check(OutputFile());
   AddReportOption(command, &settings->report_path);
   command.add_flag("--quiet", settings->quiet, "No progress line on stderr");
   AddFitOptions(command, settings);
@@ -93,7 +95,7 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings) {
                      "lists them); the data must have the columns they need")
       ->check([](const std::string& list) {
         try {
-          ParseEffectList(list);
+          FrictionModel{ParseEffectList(list)};  // an effect named twice, too
         } catch (const std::invalid_argument& error) {
           return std::string(error.what());
         }
@@ -226,16 +228,25 @@ void PrepareRun(Progress* progress, IdentifierSettings* settings) {
 }
 
 void CheckMethods(const std::string& option, const std::vector<std::string>& methods,
-                  const PipelineOptions& options) {
+                  const IdentifierSettings& settings) {
   try {
-    for (const auto& method : methods) IdentificationPipeline pipeline(method, options);
+    for (const auto& method : methods) IdentificationPipeline pipeline(method, settings.pipeline);
   } catch (const std::invalid_argument& error) {
     throw CLI::ValidationError(option, error.what());
   }
+  if (settings.effects.empty()) return;
+  const std::string inapplicable =
+      SeparableInapplicability(FrictionModel(ParseEffectList(settings.effects)));
+  if (inapplicable.empty()) return;
+  for (const auto& method : methods) {
+    for (const auto& stage : Stages(method)) {
+      if (stage == "separable") throw CLI::ValidationError(option, inapplicable);
+    }
+  }
 }
 
-void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& methods,
-                       const IdentifierSettings& settings) {
+void CheckOptionsApply(const CLI::App& command, const std::string& option,
+                       const std::vector<std::string>& methods, const IdentifierSettings& settings) {
   const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
   // Each island breeds apart, and selection needs two parents in every one.
   if (AnyStage(methods, kGa) && ga.population / ga.islands < 2) {
@@ -249,6 +260,8 @@ void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& 
             " per island, and the GA needs at least 2 per island: raise --population to " +
             std::to_string(2 * ga.islands) + " or more, or lower --islands (1 = one population)");
   }
+  // The methods are checked before the warnings, which would be noise beside their error.
+  CheckMethods(option, methods, settings);
   for (const StageGroup& kind : {kGa, kCeres, kNlopt}) {
     if (AnyStage(methods, kind)) continue;
     for (const CLI::Option* option : command.get_options()) {

@@ -36,10 +36,11 @@ void AddFitOptions(CLI::App& command, IdentifierSettings* settings);
 void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // After parsing, for the methods chosen: a GA too small for its islands is a usage error
-// that says what to change (throws CLI::ValidationError naming --population), and each
-// option given for a kind of stage none of the methods has is a printed warning.
-void CheckOptionsApply(const CLI::App& command, const std::vector<std::string>& methods,
-                       const IdentifierSettings& settings);
+// that says what to change (throws CLI::ValidationError naming --population), then the
+// methods are checked (CheckMethods, naming `option`), and each option given for a kind
+// of stage none of the methods has is a printed warning.
+void CheckOptionsApply(const CLI::App& command, const std::string& option,
+                       const std::vector<std::string>& methods, const IdentifierSettings& settings);
 
 // Whether any method's result depends on --seed: a GA stage or a stochastic NLopt
 // algorithm (random starts or a random population). A deterministic method prints no seed.
@@ -49,10 +50,11 @@ bool MethodsUseSeed(const std::vector<std::string>& methods);
 // `progress` (which must outlive the run).
 void PrepareRun(Progress* progress, IdentifierSettings* settings);
 
-// Builds each method's pipeline to check it, so that a bad method string is a usage error
-// (exit 2) found while parsing; throws CLI::ValidationError naming `option`.
+// Builds each method's pipeline to check it, so that a bad method string, or a method
+// that does not apply to the --add model (separable on lugre), is a usage error (exit 2)
+// found while parsing; throws CLI::ValidationError naming `option`.
 void CheckMethods(const std::string& option, const std::vector<std::string>& methods,
-                  const PipelineOptions& options);
+                  const IdentifierSettings& settings);
 
 // Reads the data (printing its warnings), builds the model from --add and its search box
 // from the defaults and --bound, and warns about effects the data cannot determine (a

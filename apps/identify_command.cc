@@ -26,7 +26,8 @@ std::string MethodSummary(const std::string& method, const IdentifierSettings& s
   if (method == "ga" || method.rfind("ga+", 0) == 0) {
     const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
     summary = "population " + std::to_string(ga.population) + " in " +
-              std::to_string(ga.islands) + " islands, generations " +
+              std::to_string(ga.islands) + (ga.islands == 1 ? " island" : " islands") +
+              ", generations " +
               std::to_string(ga.generations) + ", ";
   }
   return " (" + summary + "seed " + std::to_string(settings.pipeline.ga.seed) + ")";
@@ -74,6 +75,8 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
       "  ceres            Ceres nonlinear least squares, autodiff, optional robust loss\n"
       "  nlopt:ALGORITHM  any NLopt algorithm, e.g. nlopt:LN_BOBYQA, nlopt:LD_LBFGS\n"
       "  ga+ceres, ga+nlopt:ALGORITHM, separable+ceres, ...\n"
+      "A global stage (ga, separable, nlopt:GN_*, nlopt:G_MLSL*) takes no start point,\n"
+      "so it can only come first.\n"
       "\nExamples:\n  frictune identify data/table2_n100.csv --method separable\n"
       "  frictune identify data/example_sweep.csv --method ga+ceres --seed 3 --json fit.json\n"
       "  frictune identify log.csv --add position-ripple,quadratic-viscous --method separable\n"
@@ -83,8 +86,7 @@ void AddIdentifyCommand(CLI::App& app, Runner* runner) {
       ->capture_default_str();
   AddIdentifierOptions(*command, &options->settings);
   command->callback([command, options, runner] {
-    CheckOptionsApply(*command, {options->method}, options->settings);
-    CheckMethods("--method", {options->method}, options->settings.pipeline);
+    CheckOptionsApply(*command, "--method", {options->method}, options->settings);
     *runner = [options] { return RunIdentify(*options); };
   });
 }

@@ -2,6 +2,7 @@
 // simulate and tune the joint's position controller.
 
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
   } catch (const frictune::cli::UsageError& error) {
     std::cerr << "error: " << error.what() << '\n';
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory: the run needs more memory than this process may "
+                 "take (a shorter or smaller run, or a higher memory limit, will do)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "error: " << error.what() << '\n';
     return 1;

@@ -55,7 +55,9 @@ void AddReportCommand(CLI::App& app, Runner* runner) {
   command->add_option("RESULT.json", options->result_paths, "Result JSON files")
       ->required()
       ->check(CLI::ExistingFile);
-  command->add_option("-o,--output", options->output_path, "HTML file to write")->required();
+  command->add_option("-o,--output", options->output_path, "HTML file to write")
+      ->required()
+      ->check(OutputFile());
   command->callback([options, runner] { *runner = [options] { return RunReport(*options); }; });
 }
 

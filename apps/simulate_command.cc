@@ -1,3 +1,4 @@
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -91,9 +92,27 @@ std::vector<CommandLineSetting> ApplyCommandLine(const SimulateOptions& options,
   return settings;
 }
 
+// Whether `message` names `key` as a whole word ("tsm.q must be < tsm.p" names tsm.p,
+// not tsm.pp).
+bool Names(const std::string& message, const std::string& key) {
+  auto part_of_key = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  };
+  for (std::size_t at = message.find(key); at != std::string::npos;
+       at = message.find(key, at + 1)) {
+    const std::size_t end = at + key.size();
+    if ((at == 0 || !part_of_key(message[at - 1])) &&
+        (end == message.size() || !part_of_key(message[end]) ||
+         (message[end] == '.' && (end + 1 == message.size() || message[end + 1] == ' ')))) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Runs `step` of a run (resolving the friction, simulating). The library names a bad
-// setting by its key at the start of the message: when the command line set that key,
-// the error is a usage error; otherwise the value came from the configuration file (the
+// setting by its key in the message: when the command line set a key it names, the
+// error is a usage error; otherwise the value came from the configuration file (the
 // defaults are valid), which is named.
 template <typename Step>
 auto NamingTheSource(const Step& step, const SimulationConfig& config,
@@ -104,13 +123,11 @@ auto NamingTheSource(const Step& step, const SimulationConfig& config,
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     for (auto setting = settings.rbegin(); setting != settings.rend(); ++setting) {
-      if (message.rfind(setting->key + " ", 0) == 0) {
-        throw UsageError(Describe(*setting) + ": " + message);
-      }
+      if (Names(message, setting->key)) throw UsageError(Describe(*setting) + ": " + message);
     }
     SimulationConfig keys = config;
     for (const ConfigField& field : ConfigFields(keys)) {
-      if (!config_path.empty() && message.rfind(field.key + " ", 0) == 0) {
+      if (!config_path.empty() && Names(message, field.key)) {
         throw std::invalid_argument(config_path + ": " + message);
       }
     }
@@ -238,10 +255,12 @@ void AddSimulateCommand(CLI::App& app, Runner* runner) {
                       "KEY=VALUE for any configuration key, e.g. --set plant.arm_mass=1.4")
       ->allow_extra_args(false);
   command->add_option("--json", options->json_path,
-                      "Write metrics, settings and the time series as JSON");
+                      "Write metrics, settings and the time series as JSON")
+      ->check(OutputFile());
   AddReportOption(*command, &options->report_path);
   command->add_option("--csv", options->csv_path,
-                      "Write the time series: t, x_d, x, e, s, current, u_hat, torques");
+                      "Write the time series: t, x_d, x, e, s, current, u_hat, torques")
+      ->check(OutputFile());
   command->callback([options, runner] { *runner = [options] { return RunSimulate(*options); }; });
 }
 

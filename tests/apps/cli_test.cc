@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -90,6 +93,54 @@ TEST_F(Cli, MissingFileExitsOne) {
   EXPECT_NE(run.output.find("cannot open file"), std::string::npos);
 }
 
+// A file to write in a folder that does not exist is a usage error found before any
+// fit runs, not a "cannot write" after it.
+TEST_F(Cli, AnOutputInAMissingFolderExitsTwoBeforeTheRun) {
+  const std::string data = Write("sweep.csv", "speed,torque\n1,2\n2,3\n-1,-2\n-2,-3\n");
+  for (const std::string& command :
+       {"identify " + data + " --json /no/such/folder/fit.json",
+        "identify " + data + " --report /no/such/folder/fit.html",
+        std::string("generate -o /no/such/folder/sweep.csv")}) {
+    const CommandResult run = Frictune(command);
+    EXPECT_EQ(run.exit_code, 2) << command;
+    EXPECT_NE(run.output.find("its folder /no/such/folder does not exist"), std::string::npos)
+        << command << ": " << run.output;
+  }
+}
+
+// A method that cannot run with the options given is a usage error, and nothing is said
+// beside it: no warning that an option it needs would be ignored, no warning about an
+// option for a method that is not a method.
+TEST_F(Cli, AMethodThatCannotRunExitsTwoWithItsErrorAlone) {
+  const std::string data = testing::Table2SweepPath();
+  for (const auto& [command, error] : std::vector<std::pair<std::string, std::string>>{
+           {"identify " + data + " --method separable --loss huber",
+            "error: --method: method 'separable' minimises plain least squares J_e; the huber "
+            "loss needs a ceres stage (e.g. separable+ceres)\n"},
+           {"compare " + data + " --methods sep --generations 50", "error: --methods: "},
+           {"identify " + data + " --method separable --add lugre",
+            "error: --method: separable does not apply to the lugre model"},
+           {"identify " + data + " --add quadratic-viscous,quadratic-viscous",
+            "error: --add: "}}) {
+    const CommandResult run = Frictune(command);
+    EXPECT_EQ(run.exit_code, 2) << command;
+    EXPECT_EQ(run.output.rfind(error, 0), 0u) << command << ": " << run.output;
+    EXPECT_EQ(run.output.find("warning"), std::string::npos) << command << ": " << run.output;
+  }
+}
+
+// A directory given where a file belongs, as data or as a fit, is named as such.
+TEST_F(Cli, ADirectoryForAFileExitsOneNamingIt) {
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  for (const std::string& command :
+       {"identify " + folder, "diagnose " + folder, "simulate --friction " + folder}) {
+    const CommandResult run = Frictune(command);
+    EXPECT_EQ(run.exit_code, 1) << command;
+    EXPECT_NE(run.output.find(": is a directory, not a file"), std::string::npos)
+        << command << ": " << run.output;
+  }
+}
+
 TEST_F(Cli, OneDirectionOnlyWarnsAndReportsTheOtherBranchUnidentified) {
   std::string text = "speed,torque\n";
   for (double v : {0.1, 0.3, 0.6, 1.0, 2.0, 4.0}) text += std::to_string(v) + "," + std::to_string(1.0 + 0.2 * v) + "\n";
@@ -108,7 +159,7 @@ TEST_F(Cli, PaperPresetRunsOnePopulationAndLaterOptionsOverrideIt) {
   const std::string data = testing::Table2SweepPath();
   const CommandResult paper = Frictune("identify " + data + " --preset paper --generations 100");
   ASSERT_EQ(paper.exit_code, 0) << paper.output;
-  EXPECT_NE(paper.output.find("population 300 in 1 islands, generations 100"), std::string::npos)
+  EXPECT_NE(paper.output.find("population 300 in 1 island, generations 100"), std::string::npos)
       << paper.output;
   const CommandResult islands =
       Frictune("identify " + data + " --islands 3 --preset paper --generations 100");
@@ -165,10 +216,18 @@ TEST_F(Cli, BadBoundExitsTwoNamingOptionAndValue) {
 TEST_F(Cli, BadDriveAndSpeedValuesExitTwoNamingTheOption) {
   const CommandResult efficiency = Frictune("identify absent.csv --efficiency 1.5");
   EXPECT_EQ(efficiency.exit_code, 2);
-  EXPECT_NE(efficiency.output.find("--efficiency: drive.efficiency (eta1) must be in [0, 1], "
+  EXPECT_NE(efficiency.output.find("--efficiency: drive.efficiency (eta1) must be in (0, 1], "
                                    "while 1.5 was given"),
             std::string::npos)
       << efficiency.output;
+  // Zero is out by the same rule, and a value just above 1 is shown as typed.
+  for (const char* value : {"0", "1.0000001"}) {
+    const CommandResult edge = Frictune(std::string("identify absent.csv --efficiency ") + value);
+    EXPECT_EQ(edge.exit_code, 2);
+    EXPECT_NE(edge.output.find(std::string("must be in (0, 1], while ") + value + " was given"),
+              std::string::npos)
+        << edge.output;
+  }
   const CommandResult ratio = Frictune("compare absent.csv --gear-ratio abc");
   EXPECT_EQ(ratio.exit_code, 2);
   EXPECT_NE(ratio.output.find("--gear-ratio: 'abc' is not a finite number"), std::string::npos)

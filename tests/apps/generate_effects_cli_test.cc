@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -108,6 +111,37 @@ TEST(GenerateEffectsCli, TimeOrderedMotionsWriteTimeAndWarnWhatTheDataCannotShow
   ASSERT_EQ(constant.exit_code, 0) << constant.output;
   EXPECT_NE(constant.output.find("warning: temperature is constant"), std::string::npos)
       << constant.output;
+  // Inertia on a sweep, whose speeds are steady-state runs: the acceleration, not written
+  // (the log has only time), is zero throughout, and the warning says so.
+  const CommandResult steady = Frictune("generate --effect inertia -o " + csv);
+  ASSERT_EQ(steady.exit_code, 0) << steady.output;
+  EXPECT_EQ(Header(csv), "speed,torque,time");
+  EXPECT_NE(steady.output.find("warning: acceleration is constant"), std::string::npos)
+      << steady.output;
+  const CommandResult moving = Frictune("generate --effect inertia --motion sinusoid -o " + csv);
+  ASSERT_EQ(moving.exit_code, 0) << moving.output;
+  EXPECT_EQ(moving.output.find("warning"), std::string::npos) << moving.output;
+}
+
+// An effect's parameter that the model cannot be evaluated with (a ripple of period 0,
+// bristles of no stiffness) is a bad value, not a log of NaN torques; so is an effect
+// named twice.
+TEST(GenerateEffectsCli, ParametersOutsideTheirPhysicalRangeExitTwo) {
+  const std::string csv = TempPath("unphysical.csv");
+  for (const auto& [effect, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"position-ripple:ripple_period=0", "ripple_period (period of the ripple in "
+                                               "position) must be > 0 and finite, while 0"},
+           {"position-ripple:ripple_period=-0.5", "ripple_period"},
+           {"lugre:sigma0=0", "sigma0 (bristle stiffness) must be > 0"},
+           {"lugre:sigma1=-100", "sigma1 (bristle damping) must be >= 0"},
+           {"stribeck-exponent:delta_pos=0", "delta_pos"},
+           {"quadratic-viscous --effect quadratic-viscous", "quadratic-viscous"}}) {
+    const CommandResult result =
+        Frictune("generate --effect " + effect + " --columns position,time -o " + csv);
+    EXPECT_EQ(result.exit_code, 2) << effect;
+    EXPECT_NE(result.output.find("--effect"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find(expected), std::string::npos) << effect << ": " << result.output;
+  }
 }
 
 // Every bad command-line value exits 2 and names the option and the value.

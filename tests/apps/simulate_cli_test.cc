@@ -87,12 +87,22 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
        "those of data/picking_manipulator.json)\n"},
       {"--set plant.payload", "error: --set 'plant.payload' must have the form KEY=VALUE\n"},
       {"--sample-time 0", "error: --sample-time '0': control.sample_time must be > 0, while 0 was given\n"},
+      // Rules that relate two keys blame the one the command line set.
+      {"--controller tsm --set tsm.p=5",
+       "error: --set 'tsm.p=5': tsm.q must be < tsm.p, while q = 5 and p = 5 were given\n"},
+      {"--set anftsm.a2=2",
+       "error: --set 'anftsm.a2=2': anftsm.a2 must be in (1, 2), while 2 was given\n"},
   };
   for (const auto& c : cases) {
     const CommandResult run = Simulate(std::string(c.arguments) + " --duration 0.01");
     EXPECT_EQ(run.exit_code, 2) << c.arguments;
     EXPECT_EQ(run.output, c.message) << c.arguments;
   }
+  // A sample time too long for the RK4 substeps is the --sample-time the user gave.
+  const CommandResult slow = Simulate("--sample-time 5 --duration 10");
+  EXPECT_EQ(slow.exit_code, 2) << slow.output;
+  EXPECT_EQ(slow.output.rfind("error: --sample-time '5': control.substeps = ", 0), 0u)
+      << slow.output;
   // The same value in a configuration file is bad file content: exit 1 naming the file.
   const std::string config = TempPath("bad_config.json");
   std::ofstream(config) << R"({"control": {"sample_time": 0}})";
@@ -100,6 +110,12 @@ TEST(SimulateCli, EveryBadCommandLineValueExitsTwoNamingOptionAndValue) {
   EXPECT_EQ(in_file.exit_code, 1);
   EXPECT_EQ(in_file.output,
             "error: " + config + ": control.sample_time must be > 0, while 0 was given\n");
+  // A slip of a preset's name is named with the preset, not only as a missing file.
+  const CommandResult slip = Simulate("--friction paper-tabel2 --duration 0.01");
+  EXPECT_EQ(slip.exit_code, 1);
+  EXPECT_EQ(slip.output,
+            "error: paper-tabel2: cannot open file (did you mean paper-table2? a fit JSON, or "
+            "paper-table2, none or off)\n");
   const std::string bad_fit = TempPath("bad_fit.json");
   std::ofstream(bad_fit) << "{\"params\": 3}";
   const CommandResult file = Simulate("--friction " + bad_fit + " --duration 0.01");
@@ -168,6 +184,18 @@ TEST(SimulateCli, ADivergedRunExitsOneSayingWhen) {
   EXPECT_EQ(run.output.rfind("error: diverged at t = ", 0), 0u) << run.output;
   EXPECT_NE(run.output.find(" s: the motor torque is not finite"), std::string::npos) << run.output;
   EXPECT_FALSE(std::filesystem::exists(json_path));
+}
+
+// A run whose samples would not fit in memory (1e12 samples of 1 ms: about 10^14 bytes,
+// more than any machine this runs on) is refused before it starts, saying why: a usage
+// error of the --duration given.
+TEST(SimulateCli, ARunTooLongForMemoryIsRefusedBeforeItStarts) {
+  const CommandResult run = Simulate("--duration 1e9");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.output.rfind("error: --duration '1e9': scenario.duration = ", 0), 0u) << run.output;
+  EXPECT_NE(run.output.find("would take over half this machine's memory"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("shorten the run or lengthen the sample time"), std::string::npos);
 }
 
 TEST(SimulateCli, SeedChangesOnlyNoisyRuns) {

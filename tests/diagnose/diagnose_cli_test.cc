@@ -35,6 +35,32 @@ TEST(DiagnoseCli, WritesTheContractKeysOnAMeasuredSweep) {
   EXPECT_TRUE(json["remaining_structure"].is_boolean());
 }
 
+// With --auto the file still has the contract's keys, those of the first step, beside the
+// loop's steps, and it renders as a report.
+TEST(DiagnoseCli, AutoWritesTheContractKeysOfItsFirstStepAndTheSteps) {
+  const std::string json_path = TempPath("drive1_auto.json");
+  const auto run = Frictune("diagnose " + testing::SourcePath("data/measured/rvimlab_tro2021_drive1_steady_state.csv") +
+                            " --auto --quiet --json " + json_path);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream file(json_path);
+  const nlohmann::json json = nlohmann::json::parse(file);
+  ASSERT_TRUE(json["steps"].is_array());
+  ASSERT_FALSE(json["steps"].empty());
+  const nlohmann::json& first = json["steps"][0];
+  EXPECT_EQ(json["base"]["rms"], first["base"]["rms"]);
+  ASSERT_EQ(json["candidates"].size(), first["candidates"].size());
+  for (std::size_t i = 0; i < first["candidates"].size(); ++i) {
+    EXPECT_EQ(json["candidates"][i]["effect"], first["candidates"][i]["effect"]);
+    EXPECT_EQ(json["candidates"][i]["rms"], first["candidates"][i]["rms"]);
+  }
+  EXPECT_EQ(json["missing_effect"], first["missing_effect"]);
+  EXPECT_LE(json["missing_effects"].size(), json["steps"].size());
+  EXPECT_EQ(json["model"], json["steps"].back()["after"]["model"]);
+  EXPECT_TRUE(json["remaining_structure"].is_boolean());
+  const auto report = Frictune("report " + json_path + " -o " + TempPath("drive1_auto.html"));
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+}
+
 TEST(DiagnoseCli, BadDataNamesFileLineAndColumn) {
   const std::string path = TempPath("bad.csv");
   std::ofstream(path) << "speed,torque\n1,2\n2,abc\n";

@@ -277,6 +277,24 @@ TEST_F(FleetCli, JointsInParallelGiveTheResultsOfOneAtATime) {
   }
 }
 
+// The seed decides nothing of a deterministic method's result, so a new --seed leaves
+// its records current; for the GA it decides the result, so the records are redone.
+TEST_F(FleetCli, ANewSeedRedoesOnlyTheResultsItDecides) {
+  const std::string common = "batch " + Path("now.csv") + " --shard 0/100 --quiet --jobs 2 ";
+  const std::string separable = common + "--method separable --out " + Path("exact");
+  ASSERT_EQ(Frictune(separable + " --seed 1").exit_code, 0);
+  const auto reseeded = Frictune(separable + " --seed 2");
+  EXPECT_NE(reseeded.output.find("2 joints: 0 computed (0 failed), 2 up to date"),
+            std::string::npos)
+      << reseeded.output;
+  const std::string ga = common + "--method ga --population 20 --generations 20 --out " + Path("ga");
+  ASSERT_EQ(Frictune(ga + " --seed 1").exit_code, 0);
+  const auto ga_reseeded = Frictune(ga + " --seed 2");
+  EXPECT_NE(ga_reseeded.output.find("2 joints: 2 computed (0 failed), 0 up to date"),
+            std::string::npos)
+      << ga_reseeded.output;
+}
+
 TEST_F(FleetCli, BadRowsGetErrorRecordsWithTheirReasonAndTheBatchGoesOn) {
   WriteText(Path("bad.csv"),
             "joint,data,reference\n"
