@@ -3,7 +3,6 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "command.h"
@@ -91,13 +90,26 @@ Setup Prepare(const TuneOptions& options) {
   return setup;
 }
 
-nlohmann::json OutcomeJson(const ScenarioOutcome& outcome) {
-  nlohmann::json json = MetricsToJson(outcome.metrics);
-  json["saturation"] = outcome.saturation;
-  json["cost"] = outcome.cost;
-  json["failed"] = outcome.failed ? nlohmann::json(outcome.failure) : nullptr;
-  json["requirements_violated"] = outcome.violated;
-  return json;
+// A scenario's outcome for one set of gains, with the response those gains give
+// ("trajectory", the simulate JSON's columns) simulated again with them written into the
+// scenario, since the objective's runs keep none; null for a run that fails (the starting
+// gains may diverge).
+nlohmann::json OutcomeJson(const TuneScenario& scenario, const std::vector<TunedVariable>& variables,
+                           const std::vector<double>& values, const ScenarioOutcome& outcome) {
+  SimulationConfig config = scenario.config;
+  WriteVariables(variables, values, &config);
+  nlohmann::json trajectory = nullptr;
+  try {
+    trajectory = TrajectoryToJson(Simulate(config).trajectory);
+  } catch (const std::exception&) {
+    // A rejected or diverging candidate: no response to draw.
+  }
+  return {{"metrics", MetricsToJson(outcome.metrics)},
+          {"saturation", outcome.saturation},
+          {"cost", outcome.cost},
+          {"failed", outcome.failed ? nlohmann::json(outcome.failure) : nullptr},
+          {"requirements_violated", outcome.violated},
+          {"trajectory", trajectory}};
 }
 
 nlohmann::json GainsJson(const std::vector<TunedVariable>& variables,
@@ -107,6 +119,8 @@ nlohmann::json GainsJson(const std::vector<TunedVariable>& variables,
   return gains;
 }
 
+// The contract's keys and what the tune page draws (docs/report.md), so that
+// 'frictune report' renders the same page from the file later.
 nlohmann::json ResultJson(const TuneOptions& options, const Setup& setup, const TuneResult& r) {
   nlohmann::json variables = nlohmann::json::array();
   for (const TunedVariable& v : setup.variables) {
@@ -116,11 +130,12 @@ nlohmann::json ResultJson(const TuneOptions& options, const Setup& setup, const 
   nlohmann::json scenarios = nlohmann::json::array();
   const std::vector<TuneScenario>& list = setup.objective->scenarios();
   for (std::size_t i = 0; i < list.size(); ++i) {
-    scenarios.push_back({{"name", list[i].name},
-                         {"weight", list[i].weight},
-                         {"set", SetArguments(list[i].overrides)},
-                         {"before", OutcomeJson(r.before.scenarios[i])},
-                         {"after", OutcomeJson(r.after.scenarios[i])}});
+    scenarios.push_back(
+        {{"name", list[i].name},
+         {"weight", list[i].weight},
+         {"set", SetArguments(list[i].overrides)},
+         {"before", OutcomeJson(list[i], setup.variables, r.start, r.before.scenarios[i])},
+         {"after", OutcomeJson(list[i], setup.variables, r.tuned, r.after.scenarios[i])}});
   }
   return {{"controller", setup.base.controller},
           {"optimizer", options.tuner.optimizer},
@@ -128,38 +143,16 @@ nlohmann::json ResultJson(const TuneOptions& options, const Setup& setup, const 
           {"seed", options.tuner.seed},
           {"combine", setup.objective->settings().combine},
           {"variables", variables},
-          {"start", GainsJson(setup.variables, r.start)},
+          {"gains_before", GainsJson(setup.variables, r.start)},
           {"gains", GainsJson(setup.variables, r.tuned)},
           {"objective_before", r.before.objective},
           {"objective_after", r.after.objective},
+          {"objective_history", r.objective_history},
           {"evaluations", r.evaluations},
           {"seconds", r.seconds},
           {"termination", r.termination},
           {"unmet_requirements", r.unmet},
           {"scenarios", scenarios}};
-}
-
-// What the tune report draws beside the result: the starting gains as "gains_before",
-// and each scenario's response before and after ("trajectory" in the simulate JSON's
-// column format), simulated again with the gains written into the scenario. A run that
-// fails (the starting gains may diverge) has no trajectory.
-void AddResponses(const Setup& setup, const TuneResult& r, nlohmann::json* json) {
-  (*json)["gains_before"] = GainsJson(setup.variables, r.start);
-  const std::vector<TuneScenario>& list = setup.objective->scenarios();
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    for (const auto& [side, values, outcome] :
-         {std::tuple{"before", &r.start, &r.before.scenarios[i]},
-          std::tuple{"after", &r.tuned, &r.after.scenarios[i]}}) {
-      (*json)["scenarios"][i][side]["metrics"] = MetricsToJson(outcome->metrics);
-      SimulationConfig config = list[i].config;
-      WriteVariables(setup.variables, *values, &config);
-      try {
-        (*json)["scenarios"][i][side]["trajectory"] = TrajectoryToJson(Simulate(config).trajectory);
-      } catch (const std::exception&) {
-        (*json)["scenarios"][i][side]["trajectory"] = nullptr;
-      }
-    }
-  }
 }
 
 std::string Cell(const ScenarioOutcome& o) {
@@ -214,10 +207,11 @@ int RunTune(TuneOptions options) {
                       "); a scenario of the tune is this with its \"set\" list applied";
     WriteFileAtomically(options.output_path, config.dump(2) + "\n");
   }
-  nlohmann::json json = ResultJson(options, setup, result);
-  if (!options.report_path.empty()) AddResponses(setup, result, &json);
-  WriteResult("tune", options.scenarios_path.empty() ? "default scenarios" : options.scenarios_path,
-              json, options.json_path, options.report_path);
+  if (!options.json_path.empty() || !options.report_path.empty()) {
+    WriteResult("tune",
+                options.scenarios_path.empty() ? "default scenarios" : options.scenarios_path,
+                ResultJson(options, setup, result), options.json_path, options.report_path);
+  }
   PrintResult(setup, result);
   for (const std::string& unmet : result.unmet) {
     std::cerr << "error: requirement cannot be met: " << unmet << '\n';

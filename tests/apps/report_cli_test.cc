@@ -58,6 +58,46 @@ TEST(ReportCli, SimulateJsonCarriesEveryControlSample) {
   EXPECT_EQ(result["trajectory"]["u_hat"].size(), 1001u);
 }
 
+// A plain tune --json, without --report, holds what its page draws: the starting gains,
+// the search's history and each scenario's metrics and response before and after. A
+// result without one of them is refused, naming the key and the command that writes it.
+TEST(ReportCli, TuneJsonCarriesWhatItsPageDrawsAndAnIncompleteOneIsRefused) {
+  const std::string json = TempPath("tune.json"), out = TempPath("tune.html"),
+                    partial = TempPath("partial.json");
+  const CommandResult tune = Frictune("tune --controller smc --duration 0.5 --budget 12 "
+                                      "--population 6 --seed 4 --json " + json);
+  ASSERT_EQ(tune.exit_code, 0) << tune.output;
+  nlohmann::json result = nlohmann::json::parse(ReadText(json));
+  EXPECT_EQ(result["gains_before"].size(), result["gains"].size());
+  EXPECT_EQ(result["gains_before"]["lambda"], 5.0);  // the smc default, data/picking_manipulator.json
+  EXPECT_FALSE(result["objective_history"].empty());
+  ASSERT_EQ(result["scenarios"].size(), 9u);
+  for (const char* side : {"before", "after"}) {
+    const nlohmann::json& run = result["scenarios"][0][side];
+    EXPECT_TRUE(run["metrics"].contains("iae")) << side;
+    EXPECT_EQ(run["trajectory"]["t"].size(), 501u) << side;  // 0.5 s at 1 kHz, both ends
+  }
+  const CommandResult report = Frictune("report " + json + " -o " + out);
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+
+  result.erase("gains_before");
+  std::ofstream(partial) << result.dump();
+  const CommandResult refused = Frictune("report " + partial + " -o " + TempPath("partial.html"));
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find(partial + ": a tune result without 'gains_before'"),
+            std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("'frictune tune --json FILE' writes a complete one"),
+            std::string::npos) << refused.output;
+  result = nlohmann::json::parse(ReadText(json));
+  result["scenarios"][3]["after"].erase("trajectory");
+  std::ofstream(partial) << result.dump();
+  const CommandResult nested = Frictune("report " + partial + " -o " + TempPath("partial.html"));
+  EXPECT_EQ(nested.exit_code, 1);
+  EXPECT_NE(nested.output.find("'scenarios[3].after.trajectory'"), std::string::npos)
+      << nested.output;
+  EXPECT_FALSE(std::filesystem::exists(TempPath("partial.html")));
+}
+
 TEST(ReportCli, BadInputsExitWithTheRightCodeAndSayWhy) {
   const std::string out = TempPath("bad.html"), no_kind = TempPath("nokind.json"),
                     broken = TempPath("broken.json");

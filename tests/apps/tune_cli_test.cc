@@ -56,12 +56,14 @@ TEST(TuneCli, TheWrittenConfigurationReproducesTheReportedMetrics) {
     const CommandResult sim =
         testing::Frictune("simulate --config " + tuned_path + sets + " --json " + sim_path);
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    const nlohmann::json metrics = ReadJson(sim_path)["metrics"];
-    const nlohmann::json& after = scenario["after"];
+    const nlohmann::json simulated = ReadJson(sim_path);
+    const nlohmann::json& after = scenario["after"]["metrics"];
     for (const char* key : {"iae", "itae", "max_abs_current", "chattering"}) {
-      EXPECT_DOUBLE_EQ(metrics[key].get<double>(), after[key].get<double>()) << key;
+      EXPECT_DOUBLE_EQ(simulated["metrics"][key].get<double>(), after[key].get<double>()) << key;
     }
-    EXPECT_EQ(metrics["convergence_time"], after["convergence_time"]);
+    EXPECT_EQ(simulated["metrics"]["convergence_time"], after["convergence_time"]);
+    // The response the tune JSON carries for its report is the one simulate gives.
+    EXPECT_EQ(simulated["trajectory"], scenario["after"]["trajectory"]);
   }
 }
 

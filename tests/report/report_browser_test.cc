@@ -170,7 +170,7 @@ TEST(ReportBrowser, TunePageDrawsTheObjectiveAndEachScenarioBeforeAndAfter) {
   nlohmann::json result = {
       {"kind", "tune"},
       {"run", {{"command", "frictune tune"}, {"version", "0.1.0"}, {"date", "2026-01-01T00:00:00Z"}}},
-      {"gains", gains}, {"gains_before", gains},
+      {"optimizer", "ga"}, {"gains", gains}, {"gains_before", gains},
       {"objective_before", 10.0}, {"objective_after", 1.0},
       {"objective_history", history},
       {"scenarios", {{{"name", "1.5 kg"},
@@ -183,6 +183,22 @@ TEST(ReportBrowser, TunePageDrawsTheObjectiveAndEachScenarioBeforeAndAfter) {
   WriteFileAtomically(html, RenderHtmlReport({result}));
   // The objective per generation, then error and current of the one scenario.
   ExpectRendered(html, 3);
+}
+
+// The tune page as a user makes it later, from a plain tune --json: the objective's
+// history, then error and current of each of the nine default scenarios.
+TEST(ReportBrowser, TunePageFromASavedTuneJson) {
+  const std::string json = TempPath("saved_tune.json"), html = TempPath("saved_tune.html");
+  const auto tune = testing::Frictune("tune --controller smc --duration 0.5 --budget 12 "
+                                      "--population 6 --seed 4 --json " + json);
+  ASSERT_EQ(tune.exit_code, 0) << tune.output;
+  const auto report = testing::Frictune("report " + json + " -o " + html);
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const nlohmann::json status = ExpectRendered(html, 1 + 2 * 9);
+  // The history chart has one series, each scenario's charts a run before and after.
+  if (!status.is_null()) {
+    EXPECT_EQ(status["series_with_data"][1], 2);
+  }
 }
 
 TEST(ReportBrowser, ThirtyThousandRowReportIsUnderTenMegabytesAndDrawsInUnderThreeSeconds) {

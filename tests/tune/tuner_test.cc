@@ -82,6 +82,21 @@ TEST(Tuner, NloptFromTheStartLowersTheObjective) {
   EXPECT_NE(r.termination.find("nlopt:LN_BOBYQA"), std::string::npos) << r.termination;
 }
 
+// The history the report draws is the search's best objective: for ga+nlopt the GA's
+// generations, then NLopt's evaluations, ending at the objective of the tuned gains,
+// which Tune evaluates again on its own.
+TEST(Tuner, TheObjectiveHistoryEndsAtTheTunedGainsObjective) {
+  std::vector<TuneScenario> one = Scenarios(testing::kSanitized ? 0.3 : 1.0);
+  one.erase(one.begin(), one.begin() + 4);
+  one.resize(1);
+  const TuningObjective objective(one, DefaultVariables("anftsm"), {});
+  const TuneResult r = Tuner(Small("ga+nlopt:LN_BOBYQA", 40)).Tune(objective, Start(objective));
+  ASSERT_LT(r.after.objective, r.before.objective) << r.termination;
+  ASSERT_GE(r.objective_history.size(), 3u);
+  EXPECT_NEAR(r.objective_history.back(), r.after.objective, 1e-9 * r.after.objective);
+  EXPECT_GE(r.objective_history.front(), r.objective_history.back());
+}
+
 // A box where a third of the candidates are rejected by the ANFTSM's constructor
 // (a1 <= a2): the tune completes and returns gains the constructor accepts.
 TEST(Tuner, RejectedCandidatesAreSurvived) {

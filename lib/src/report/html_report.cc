@@ -78,6 +78,58 @@ std::string KindOf(const nlohmann::json& result) {
   throw std::invalid_argument("no report page for results of kind '" + kind + "'");
 }
 
+// The first of `keys` (paths of object keys, "*" for every element of an array) that
+// `json` lacks, written as "scenarios[2].before.trajectory"; empty when it has them all.
+std::string FirstMissing(const nlohmann::json& json, const std::vector<std::string>& keys,
+                         std::size_t depth = 0, const std::string& path = "") {
+  if (depth == keys.size()) return "";
+  if (keys[depth] == "*") {
+    if (!json.is_array()) return path;
+    for (std::size_t i = 0; i < json.size(); ++i) {
+      const std::string missing =
+          FirstMissing(json[i], keys, depth + 1, path + "[" + std::to_string(i) + "]");
+      if (!missing.empty()) return missing;
+    }
+    return "";
+  }
+  const std::string here = path.empty() ? keys[depth] : path + "." + keys[depth];
+  if (!json.is_object() || !json.contains(keys[depth])) return here;
+  return FirstMissing(json.at(keys[depth]), keys, depth + 1, here);
+}
+
+// What a page draws that a result of another tool or an older frictune may lack, and
+// the command that writes a complete result.
+struct PageKeys {
+  const char* kind;
+  const char* command;
+  std::vector<std::vector<std::string>> keys;
+};
+
+const std::vector<PageKeys>& RequiredKeys() {
+  static const std::vector<PageKeys> required = {
+      {"tune", "frictune tune --json FILE",
+       {{"gains"}, {"gains_before"}, {"objective_before"}, {"objective_after"},
+        {"objective_history"}, {"optimizer"}, {"scenarios"},
+        {"scenarios", "*", "before", "metrics"}, {"scenarios", "*", "before", "trajectory"},
+        {"scenarios", "*", "after", "metrics"}, {"scenarios", "*", "after", "trajectory"}}},
+  };
+  return required;
+}
+
+void RequirePageKeys(const std::string& kind, const nlohmann::json& result) {
+  for (const PageKeys& page : RequiredKeys()) {
+    if (kind != page.kind) continue;
+    for (const std::vector<std::string>& keys : page.keys) {
+      const std::string missing = FirstMissing(result, keys);
+      if (!missing.empty()) {
+        throw std::invalid_argument("a " + kind + " result without '" + missing +
+                                    "', which its page draws; '" + page.command +
+                                    "' writes a complete one");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> ReportKinds() {
@@ -99,6 +151,7 @@ std::string RenderHtmlReport(const std::vector<nlohmann::json>& results) {
     throw std::invalid_argument("only simulate results can be overlaid; got " +
                                 std::to_string(results.size()) + " " + kind + " results");
   }
+  for (const nlohmann::json& result : results) RequirePageKeys(kind, result);
   nlohmann::json data = results;
   RoundSeries(&data);
 

@@ -121,6 +121,7 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
       const double j = objective.Evaluate(values_of(u), 1).objective;
       return std::exp(std::min(j / temperature, 700.0));
     };
+    const auto objective_of = [temperature](double cost) { return temperature * std::log(cost); };
     GeneticAlgorithm::Options ga;
     ga.population = options_.population;
     ga.generations = static_cast<int>(std::max<std::int64_t>(1, GaBudget(plan, options_) / ga.population));
@@ -134,13 +135,16 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
     if (options_.progress) {
       ga.progress = [&](int generation, double cost) {
         options_.progress("ga", static_cast<std::int64_t>(generation) * ga.population,
-                          temperature * std::log(cost));
+                          objective_of(cost));
       };
     }
     const MinimizeResult found = GeneticAlgorithm(ga).Minimize(box);
     result.evaluations += found.evaluations;
+    for (const double cost : found.best_cost_history) {
+      result.objective_history.push_back(objective_of(cost));
+    }
     termination = "ga: " + found.termination;
-    const double j = temperature * std::log(found.cost);
+    const double j = objective_of(found.cost);
     if (j < best) {
       best = j;
       best_u = found.x;
@@ -163,6 +167,13 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
     }
     const NloptMinimizer::Result found = NloptMinimizer(nlopt).Minimize(box, best_u);
     result.evaluations += found.evaluations;
+    // NLopt starts from the GA's best, so its history continues the GA's running best.
+    double best_so_far = result.objective_history.empty() ? HUGE_VAL
+                                                          : result.objective_history.back();
+    for (const double cost : found.best_cost_history) {
+      best_so_far = std::min(best_so_far, cost);
+      result.objective_history.push_back(best_so_far);
+    }
     termination += std::string(termination.empty() ? "" : "; ") + "nlopt:" + plan.nlopt + ": " +
                    found.termination;
     if (found.cost < best) {

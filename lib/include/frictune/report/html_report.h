@@ -17,8 +17,9 @@ std::vector<std::string> ReportKinds();
 // (report/run_info.h), or several simulate results, which the page overlays. Long series
 // (more than 100 numbers) are embedded to 6 significant digits, which is what a chart can
 // show; every other number is embedded as it is. Throws std::invalid_argument for no
-// results, a result without a known "kind", mixed kinds, or several results of a kind
-// other than simulate.
+// results, a result without a known "kind", mixed kinds, several results of a kind
+// other than simulate, or a tune result without a key its page draws (docs/report.md lists
+// them), naming the key and the command that writes a complete result.
 std::string RenderHtmlReport(const std::vector<nlohmann::json>& results);
 
 }  // namespace frictune

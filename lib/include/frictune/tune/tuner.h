@@ -35,6 +35,9 @@ struct TuneResult {
   std::vector<double> start, tuned;  // variable values, in the objective's variable order
   Evaluation before, after;          // the objective at start and tuned
   std::int64_t evaluations = 0;      // objective evaluations made by the search
+  // The best objective the search has found after each GA generation, then (ga+nlopt,
+  // nlopt) after each NLopt evaluation; the start's objective is `before`, not in it.
+  std::vector<double> objective_history;
   double seconds = 0.0;
   std::string termination;           // per stage, in words
   std::vector<std::string> unmet;    // requirements the tuned gains do not meet, by name
