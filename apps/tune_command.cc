@@ -257,11 +257,14 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
   command->add_option("--optimizer", options->tuner.optimizer,
                       "ga | nlopt:ALG[:LOCAL] | ga+nlopt:ALG[:LOCAL] (NLopt names)")
       ->capture_default_str();
-  command->add_option("--budget", options->tuner.budget, "Objective evaluations")
-      ->check(WholeNumber(0, kLargestInt64))
+  command
+      ->add_option("--budget", options->tuner.budget,
+                   "Objective evaluations of the search, never exceeded; the GA's share\n"
+                   "(all, or 70 % with ga+nlopt) must hold one generation (--population)")
+      ->check(WholeNumber(10, kLargestInt64))
       ->capture_default_str();
-  command->add_option("--population", options->tuner.population, "GA population")
-      ->check(WholeNumber(0, kLargestInt))
+  command->add_option("--population", options->tuner.population, "GA population (two islands)")
+      ->check(WholeNumber(4, kLargestInt))
       ->capture_default_str();
   command->add_option("--seed", options->tuner.seed, "Seed of the search")
       ->check(WholeNumber(0, kLargestUint64))
@@ -299,9 +302,14 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
       });
     };
     check_one("--optimizer", [&](TunerOptions* t) { t->optimizer = given.optimizer; });
-    check_one("--budget", [&](TunerOptions* t) { t->budget = given.budget; });
     check_one("--population", [&](TunerOptions* t) { t->population = given.population; });
     check_one("--threads", [&](TunerOptions* t) { t->threads = given.threads; });
+    // The budget with the optimizer and population it must hold a generation of.
+    check_one("--budget", [&](TunerOptions* t) {
+      t->optimizer = given.optimizer;
+      t->population = given.population;
+      t->budget = given.budget;
+    });
     check("--duration", [&] { DefaultScenariosJson(options->duration); });
     ObjectiveSettings settings;
     for (const std::string& requirement : options->requirements) {

@@ -246,7 +246,7 @@ TEST_F(Cli, WholeNumberRulesExitTwoStatingTheRangeAndTheValue) {
       {"generate --repeats 0 -o " + Path("x.csv"),
        "--repeats: must be a whole number from 1 to 2147483647, while '0' was given"},
       {"tune --controller pid --budget 2.5",
-       "--budget: must be a whole number from 0 to 9223372036854775807, while '2.5' was given"},
+       "--budget: must be a whole number from 10 to 9223372036854775807, while '2.5' was given"},
       {"merge " + Path("absent") + " --list -1",
        "--list: must be a whole number from 0 to 18446744073709551615, while '-1' was given"},
   };

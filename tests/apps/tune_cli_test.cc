@@ -34,6 +34,32 @@ TEST(TuneCli, HelpTeachesWithAnExample) {
   EXPECT_NE(help.output.find("--optimizer"), std::string::npos);
 }
 
+// --help shows the real ranges of the budget and the population.
+TEST(TuneCli, HelpShowsTheRangesOfBudgetAndPopulation) {
+  const CommandResult help = testing::Frictune("tune --help");
+  EXPECT_NE(help.output.find("--budget INT:in [10, 9223372036854775807]=1200"), std::string::npos)
+      << help.output;
+  EXPECT_NE(help.output.find("--population INT:in [4, 2147483647]=24"), std::string::npos)
+      << help.output;
+}
+
+// The budget is never overrun: one the GA's first generation does not fit in is a usage
+// error naming --budget and the smallest budget that fits, and no tune runs.
+TEST(TuneCli, ABudgetTooSmallForOneGenerationIsAUsageError) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--budget 10 --duration 1", "at least 24 or a smaller population"},
+      {"--budget 10 --population 100", "at least 100 or a smaller population"},
+      {"--optimizer ga+nlopt:LN_BOBYQA --budget 10", "leaves the GA 7 evaluations"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    const CommandResult run = testing::Frictune(std::string("tune ") + arguments);
+    EXPECT_EQ(run.exit_code, 2) << arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find("--budget: budget 10 leaves the GA"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(expected), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("tuned"), std::string::npos) << run.output;
+  }
+}
+
 TEST(TuneCli, TheWrittenConfigurationReproducesTheReportedMetrics) {
   const std::string json_path = TempPath("tune.json"), tuned_path = TempPath("tuned.json");
   const CommandResult run = testing::Frictune(

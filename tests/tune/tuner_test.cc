@@ -139,5 +139,43 @@ TEST(Tuner, RejectsBadOptionsNamingThem) {
   EXPECT_NE(message(options).find("budget"), std::string::npos);
 }
 
+// The budget is a hard cap on the search's evaluations, so a budget that cannot hold the
+// GA's first generation (all of the budget for ga, llround(0.7 budget) for ga+nlopt) is
+// refused with the smallest one that can: 24, 100, and 34 = the least b with
+// llround(0.7 b) >= 24. The smallest budget runs within itself.
+TEST(Tuner, ABudgetBelowOneGenerationIsRefusedWithTheSmallestThatHoldsOne) {
+  const auto message = [](const std::string& optimizer, std::int64_t budget, int population) {
+    TunerOptions options;
+    options.optimizer = optimizer;
+    options.budget = budget;
+    options.population = population;
+    try {
+      Tuner{options};
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("ga", 10, 24),
+            "budget 10 leaves the GA 10 evaluations, fewer than one generation of its population "
+            "of 24; give a budget of at least 24 or a smaller population");
+  EXPECT_NE(message("ga", 10, 100).find("at least 100 or"), std::string::npos);
+  EXPECT_NE(message("ga+nlopt:LN_BOBYQA", 10, 24).find("leaves the GA 7 evaluations"),
+            std::string::npos);
+  EXPECT_NE(message("ga+nlopt:LN_BOBYQA", 33, 24).find("at least 34 or"), std::string::npos);
+  EXPECT_EQ(message("ga", 24, 24), "accepted");
+  EXPECT_EQ(message("ga+nlopt:LN_BOBYQA", 34, 24), "accepted");
+  EXPECT_EQ(message("nlopt:LN_BOBYQA", 10, 100), "accepted");  // no GA, no generation
+
+  std::vector<TuneScenario> one = Scenarios(0.3);
+  one.resize(1);
+  const TuningObjective objective(one, DefaultVariables("anftsm"), {});
+  TunerOptions smallest;
+  smallest.optimizer = "ga+nlopt:LN_BOBYQA";
+  smallest.budget = 34;
+  const TuneResult r = Tuner(smallest).Tune(objective, Start(objective));
+  EXPECT_LE(r.evaluations, 34);
+}
+
 }  // namespace
 }  // namespace frictune

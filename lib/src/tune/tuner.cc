@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "frictune/optimize/genetic_algorithm.h"
@@ -48,16 +49,34 @@ Plan ParseOptimizer(const std::string& text) {
   return plan;
 }
 
-std::int64_t GaBudget(const Plan& plan, const TunerOptions& options) {
-  if (!plan.ga) return 0;
-  if (plan.nlopt.empty()) return options.budget;
-  return std::llround(options.budget * (1.0 - options.polish_share));
+// The GA's share of a budget: all of it, or for ga+nlopt all but the polish share.
+std::int64_t GaBudget(const Plan& plan, std::int64_t budget, double polish_share) {
+  if (plan.nlopt.empty()) return budget;
+  return std::llround(static_cast<double>(budget) * (1.0 - polish_share));
+}
+
+// The smallest budget of at least 10 whose GA share holds one generation of the
+// population and, for ga+nlopt, leaves NLopt at least one evaluation.
+std::int64_t SmallestBudget(const Plan& plan, int population, double polish_share) {
+  const auto fits = [&](std::int64_t budget) {
+    return budget >= 10 && GaBudget(plan, budget, polish_share) >= population &&
+           (plan.nlopt.empty() || budget > GaBudget(plan, budget, polish_share));
+  };
+  // Near the answer, then step to it: GaBudget rounds.
+  std::int64_t budget = population;
+  if (!plan.nlopt.empty()) {
+    budget = std::llround(std::max(std::ceil(population / (1.0 - polish_share)),
+                                   std::ceil(0.5 / polish_share)));
+  }
+  while (fits(budget - 1)) --budget;
+  while (!fits(budget)) ++budget;
+  return budget;
 }
 
 }  // namespace
 
 void TunerOptions::Validate() const {
-  ParseOptimizer(optimizer);
+  const Plan plan = ParseOptimizer(optimizer);
   if (budget < 10) {
     throw std::invalid_argument("budget must be >= 10 evaluations, while " +
                                 std::to_string(budget) + " was given");
@@ -75,6 +94,17 @@ void TunerOptions::Validate() const {
                                 std::to_string(stall_generations) + " was given");
   }
   RequireInRange("polish_share", polish_share, 1e-9, 1.0 - 1e-9);
+  // The budget is a hard cap, and the GA cannot run less than one generation.
+  if (!plan.ga) return;
+  const std::int64_t smallest = SmallestBudget(plan, population, polish_share);
+  if (budget < smallest) {
+    throw std::invalid_argument(
+        "budget " + std::to_string(budget) + " leaves the GA " +
+        std::to_string(GaBudget(plan, budget, polish_share)) +
+        " evaluations, fewer than one generation of its population of " +
+        std::to_string(population) + "; give a budget of at least " + std::to_string(smallest) +
+        " or a smaller population");
+  }
 }
 
 Tuner::Tuner(TunerOptions options) : options_(std::move(options)) { options_.Validate(); }
@@ -124,7 +154,10 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
     const auto objective_of = [temperature](double cost) { return temperature * std::log(cost); };
     GeneticAlgorithm::Options ga;
     ga.population = options_.population;
-    ga.generations = static_cast<int>(std::max<std::int64_t>(1, GaBudget(plan, options_) / ga.population));
+    // Whole generations within the GA's share: the budget is never overrun.
+    ga.generations = static_cast<int>(std::min<std::int64_t>(
+        GaBudget(plan, options_.budget, options_.polish_share) / ga.population,
+        std::numeric_limits<int>::max()));
     ga.islands = 2;
     ga.migration_interval = 10;
     ga.threads = threads;
@@ -155,7 +188,7 @@ TuneResult Tuner::Tune(const TuningObjective& objective, const std::vector<doubl
     NloptMinimizer::Options nlopt;
     nlopt.algorithm = plan.nlopt;
     nlopt.local_algorithm = plan.local;
-    nlopt.max_evaluations = std::max<std::int64_t>(1, options_.budget - result.evaluations);
+    nlopt.max_evaluations = options_.budget - result.evaluations;
     nlopt.relative_x_tolerance = 1e-4;
     nlopt.relative_f_tolerance = 1e-6;
     nlopt.seed = options_.seed;

@@ -17,7 +17,10 @@ struct TunerOptions {
   // scenarios run in parallel; "ga+nlopt:ALG[:LOCAL]": the GA, then NLopt polishing its
   // best with the last polish_share of the budget.
   std::string optimizer = "ga";
-  std::int64_t budget = 1200;     // objective evaluations (each runs every scenario), >= 10
+  // Objective evaluations of the search (each runs every scenario), a hard cap, >= 10; with
+  // the GA its share must hold one generation, population evaluations (Validate names the
+  // smallest budget that does). Evaluating the start and the result comes on top.
+  std::int64_t budget = 1200;
   std::uint64_t seed = 1;
   int threads = 0;                // 0: all cores
   int population = 24;            // GA population, >= 4 (two islands)
