@@ -56,7 +56,8 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
   command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE");
   command->add_option("--manifest", options->manifest_path,
                       "One row per joint of this manifest: a joint without a result is a\n"
-                      "failed row, a result of a joint not in it is left out");
+                      "failed row, as is a stale one (computed from another log, or from a log\n"
+                      "or reference changed since); a result of a joint not in it is left out");
   command
       ->add_option("--drift-z", options->drift.z_threshold, "|z| at which a change is significant")
       ->check(NonNegative())

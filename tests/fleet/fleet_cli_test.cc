@@ -364,6 +364,57 @@ TEST_F(FleetCli, ADiagnosedFleetNamesTheMissingEffectAndStillFlagsDrift) {
       << model.output;
 }
 
+// A record belongs to the manifest row whose files it was computed from. Merged against
+// a manifest that points a joint at another log, or after a log or reference changed in
+// place, the record is stale: a failed row that says what changed, until batch redoes it.
+TEST(FleetCliMerge, ARecordOfOtherFilesThanTheManifestRowsIsStale) {
+  ScratchFolder folder("fleet_stale");
+  std::filesystem::create_directories(folder.Path("logs"));
+  WriteSweep(folder.Path("logs/j1b.csv"), JointParameters(1, false), 11);
+  WriteSweep(folder.Path("logs/j3.csv"), JointParameters(3, true), 33);
+  WriteSweep(folder.Path("logs/j2.csv"), JointParameters(2, false), 22);
+  WriteSweep(folder.Path("logs/k.csv"), JointParameters(4, false), 44);
+  WriteText(folder.Path("old.csv"), "joint,data\nj1,logs/j1b.csv\nj2,logs/j2.csv\nk,logs/k.csv\n");
+  WriteText(folder.Path("new.csv"), "joint,data\nj1,logs/j3.csv\nj2,logs/j2.csv\nk,logs/k.csv\n");
+  const std::string results = folder.Path("results"), json = folder.Path("fleet.json");
+  ASSERT_EQ(Frictune("batch " + folder.Path("old.csv") + " --out " + results +
+                     " --method separable --quiet").exit_code, 0);
+  // k's log is measured again, in place, after its record was written.
+  WriteSweep(folder.Path("logs/k.csv"), JointParameters(4, true), 45);
+
+  const auto merge = Frictune("merge " + results + " --manifest " + folder.Path("new.csv") +
+                              " --json " + json);
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_NE(merge.output.find("3 joints: 1 analysed, 2 failed (2 stale)"), std::string::npos)
+      << merge.output;
+  const std::string new_csv = folder.Path("new.csv");
+  EXPECT_NE(merge.output.find("j1: " + new_csv + ":2: stale result (computed from logs/j1b.csv, "
+                              "not logs/j3.csv); run frictune batch again"),
+            std::string::npos) << merge.output;
+  EXPECT_NE(merge.output.find("k: " + new_csv + ":4: stale result (logs/k.csv has changed "
+                              "since); run frictune batch again"),
+            std::string::npos) << merge.output;
+  std::map<std::string, nlohmann::json> joints;
+  nlohmann::json table = nlohmann::json::parse(ReadText(json));
+  for (const auto& joint : table["joints"]) joints[joint["joint"]] = joint;
+  EXPECT_EQ(joints["j1"]["stale"], true);
+  EXPECT_TRUE(joints["j1"]["rms"].is_null());
+  EXPECT_TRUE(joints["j1"]["params"].empty());
+  EXPECT_EQ(joints["k"]["stale"], true);
+  EXPECT_EQ(joints["j2"]["stale"], false);
+  EXPECT_TRUE(joints["j2"]["error"].is_null());
+  EXPECT_EQ(table["summary"]["stale"], 2);
+
+  // Once batch has redone them, the records are current again.
+  const auto batch = Frictune("batch " + new_csv + " --out " + results + " --method separable --quiet");
+  EXPECT_NE(batch.output.find("3 joints: 2 computed (0 failed), 1 up to date"), std::string::npos)
+      << batch.output;
+  const auto again = Frictune("merge " + results + " --manifest " + new_csv + " --json " + json);
+  EXPECT_NE(again.output.find("3 joints: 3 analysed, 0 failed;"), std::string::npos) << again.output;
+  table = nlohmann::json::parse(ReadText(json));
+  EXPECT_EQ(table["summary"]["stale"], 0);
+}
+
 TEST(FleetCliUsage, BadShardsAreUsageErrorsNamingTheValue) {
   const auto outside = Frictune("batch m.csv --out o --shard 4/4");
   EXPECT_EQ(outside.exit_code, 2);

@@ -4,9 +4,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "frictune/data/csv_text.h"
-#include "frictune/fleet/content_hash.h"
 #include "frictune/fleet/drift.h"
+#include "frictune/fleet/joint_files.h"
 #include "frictune/validation.h"
 #include "../optimize/worker_team.h"
 
@@ -15,44 +14,23 @@ namespace {
 
 enum class Outcome { kComputed, kSkipped, kFailed };
 
-// A file's text, or the reason it cannot be read in `*error` (left as it is on success).
-std::string ReadOrExplain(const std::string& path, std::string* error) {
-  try {
-    return ReadTextFile(path);
-  } catch (const std::exception& failure) {
-    if (error->empty()) *error = failure.what();
-    return "";
-  }
-}
-
 Outcome RunJoint(const ManifestEntry& entry, const JointAnalysis& analysis,
                  const ResultStore& store, const BatchOptions& options) {
-  JointInput input{options.command, options.options, "", ""};
+  const JointFiles files = ReadJointFiles(entry);
+  const JointInput input{options.command, options.options, files.data_hash, files.reference_hash};
   if (!entry.error.empty()) {
     // A bad manifest row costs nothing to record again, and its record must follow the
     // manifest as soon as the row is mended.
     store.Write(entry, input, nullptr, entry.error, nullptr);
     return Outcome::kFailed;
   }
-  std::string error;
-  const std::string text = ReadOrExplain(entry.data_path, &error);
-  if (error.empty()) input.data_hash = ContentHash(text);
-  std::string reference_text;
-  if (!entry.reference_path.empty()) {
-    std::string reference_error;
-    reference_text = ReadOrExplain(entry.reference_path, &reference_error);
-    if (reference_error.empty()) {
-      input.reference_hash = ContentHash(reference_text);
-    } else if (error.empty()) {
-      error = "reference " + reference_error;
-    }
-  }
   if (store.IsCurrent(entry.joint, input)) return Outcome::kSkipped;
 
+  std::string error = files.error;
   nlohmann::json reference = nullptr;
   if (error.empty() && !entry.reference_path.empty()) {
     try {
-      const nlohmann::json parsed = nlohmann::json::parse(reference_text);
+      const nlohmann::json parsed = nlohmann::json::parse(files.reference_text);
       reference = EstimatesToJson(EstimatesFromFitJson(parsed, entry.reference_path));
       reference["source"] = entry.reference_path;
     } catch (const nlohmann::json::parse_error& failure) {
@@ -64,7 +42,7 @@ Outcome RunJoint(const ManifestEntry& entry, const JointAnalysis& analysis,
   nlohmann::json result = nullptr;
   if (error.empty()) {
     try {
-      result = analysis(text, entry.data_path);
+      result = analysis(files.text, entry.data_path);
     } catch (const std::exception& failure) {
       error = failure.what();
     }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "frictune/fleet/joint_files.h"
 #include "frictune/fleet/result_store.h"
 
 namespace frictune {
@@ -35,6 +36,8 @@ FleetRow RowFromRecord(const nlohmann::json& record, const std::string& path,
   FleetRow row;
   row.joint = record.value("joint", "");
   row.command = record.value("command", "");
+  row.data = record.value("data", "");
+  row.input = JointInput::FromJson(record.value("input", nlohmann::json()));
   if (record.contains("metadata") && record.at("metadata").is_object()) {
     for (const auto& [column, value] : record.at("metadata").items()) {
       row.metadata.emplace_back(column,
@@ -64,6 +67,21 @@ FleetRow RowFromRecord(const nlohmann::json& record, const std::string& path,
                               [](const auto& entry) { return entry.second.flagged; });
   }
   return row;
+}
+
+struct Counts {
+  std::size_t failed = 0, stale = 0, flagged = 0, with_reference = 0;
+};
+
+Counts Count(const std::vector<FleetRow>& rows) {
+  Counts counts;
+  for (const auto& row : rows) {
+    counts.failed += row.error ? 1 : 0;
+    counts.stale += row.stale ? 1 : 0;
+    counts.flagged += row.flagged ? 1 : 0;
+    counts.with_reference += row.drift.empty() ? 0 : 1;
+  }
+  return counts;
 }
 
 int Group(const FleetRow& row) { return row.flagged ? 0 : row.error ? 1 : 2; }
@@ -139,22 +157,44 @@ std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& d
   return rows;
 }
 
+// What makes `row`'s record out of date for `entry`: the same test as batch's (the hashes
+// of the log and the reference), in words; empty when the record is current.
+std::string Staleness(const FleetRow& row, const ManifestEntry& entry) {
+  const JointFiles files = ReadJointFiles(entry);
+  std::vector<std::string> changes;
+  if (files.data_hash != row.input.data_hash) {
+    changes.push_back(row.data == entry.data
+                          ? entry.data + " has changed since"
+                          : "computed from " + row.data + ", not " + entry.data);
+  }
+  if (files.reference_hash != row.input.reference_hash) {
+    changes.push_back("the reference has changed since");
+  }
+  std::string text;
+  for (const std::string& change : changes) text += (text.empty() ? "" : "; ") + change;
+  return text;
+}
+
 std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Manifest& manifest) {
   std::map<std::string, const FleetRow*> by_joint;
   for (const auto& row : rows) by_joint[row.joint] = &row;
   std::vector<FleetRow> matched;
   for (const auto& entry : manifest.entries) {
     const auto found = by_joint.find(entry.joint);
-    if (found != by_joint.end()) {
+    const std::string stale = found == by_joint.end() ? "" : Staleness(*found->second, entry);
+    if (found != by_joint.end() && stale.empty()) {
       matched.push_back(*found->second);
       continue;
     }
-    FleetRow missing;
-    missing.joint = entry.joint;
-    missing.metadata = entry.metadata;
-    missing.error = manifest.source + ":" + std::to_string(entry.line) +
-                    ": no result yet (its shard has not run, or stopped before this joint)";
-    matched.push_back(missing);
+    FleetRow failed;
+    failed.joint = entry.joint;
+    failed.metadata = entry.metadata;
+    failed.stale = !stale.empty();
+    failed.error = manifest.source + ":" + std::to_string(entry.line) +
+                   (failed.stale
+                        ? ": stale result (" + stale + "); run frictune batch again"
+                        : ": no result yet (its shard has not run, or stopped before this joint)");
+    matched.push_back(failed);
   }
   SortRows(&matched);
   return matched;
@@ -162,9 +202,6 @@ std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Man
 
 nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions& drift) {
   nlohmann::json joints = nlohmann::json::array();
-  std::size_t failed = 0;
-  std::size_t flagged = 0;
-  std::size_t with_reference = 0;
   for (const auto& row : rows) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [name, value] : row.params) params[name] = value;
@@ -182,6 +219,7 @@ nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions
         {"params", params},
         {"error", row.error ? nlohmann::json(*row.error) : nlohmann::json(nullptr)},
         {"flagged", row.flagged},
+        {"stale", row.stale},
         {"drift", moved},
         {"metadata", metadata},
     };
@@ -190,16 +228,15 @@ nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions
                                                             : nlohmann::json(*row.missing_effect);
     }
     joints.push_back(joint);
-    failed += row.error ? 1 : 0;
-    flagged += row.flagged ? 1 : 0;
-    with_reference += row.drift.empty() ? 0 : 1;
   }
+  const Counts counts = Count(rows);
   return {{"joints", joints},
           {"summary",
            {{"joints", rows.size()},
-            {"failed", failed},
-            {"flagged", flagged},
-            {"with_reference", with_reference}}},
+            {"failed", counts.failed},
+            {"stale", counts.stale},
+            {"flagged", counts.flagged},
+            {"with_reference", counts.with_reference}}},
           {"drift_options",
            {{"z_threshold", drift.z_threshold}, {"relative_threshold", drift.relative_threshold}}}};
 }
@@ -262,18 +299,11 @@ std::string FormatFleetCsv(const std::vector<FleetRow>& rows) {
 }
 
 std::string FormatFleetSummary(const std::vector<FleetRow>& rows, std::size_t max_listed) {
-  std::size_t failed = 0;
-  std::size_t flagged = 0;
-  std::size_t with_reference = 0;
-  for (const auto& row : rows) {
-    failed += row.error ? 1 : 0;
-    flagged += row.flagged ? 1 : 0;
-    with_reference += row.drift.empty() ? 0 : 1;
-  }
+  const auto [failed, stale, flagged, with_reference] = Count(rows);
   std::ostringstream text;
   text << rows.size() << " joints: " << rows.size() - failed << " analysed, " << failed
-       << " failed; " << flagged << " of " << with_reference
-       << " with a reference flagged for drift\n";
+       << " failed" << (stale > 0 ? " (" + std::to_string(stale) + " stale)" : "") << "; "
+       << flagged << " of " << with_reference << " with a reference flagged for drift\n";
   // Diagnosed joints: how many lack which effect, the most common first.
   std::map<std::string, std::size_t> missing;
   for (const auto& row : rows) {

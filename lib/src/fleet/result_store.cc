@@ -18,6 +18,15 @@ nlohmann::json JointInput::ToJson() const {
           {"reference_hash", reference_hash}};
 }
 
+JointInput JointInput::FromJson(const nlohmann::json& json) {
+  const auto text = [&json](const char* key) {
+    return json.is_object() && json.contains(key) && json.at(key).is_string()
+               ? json.at(key).get<std::string>()
+               : std::string();
+  };
+  return {text("command"), text("options"), text("data_hash"), text("reference_hash")};
+}
+
 bool JointInput::operator==(const JointInput& other) const {
   return command == other.command && options == other.options && data_hash == other.data_hash &&
          reference_hash == other.reference_hash;

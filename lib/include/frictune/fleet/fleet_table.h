@@ -9,6 +9,7 @@
 
 #include "frictune/fleet/drift.h"
 #include "frictune/fleet/manifest.h"
+#include "frictune/fleet/result_store.h"
 
 namespace frictune {
 
@@ -24,6 +25,13 @@ struct FleetRow {
   std::optional<std::string> missing_effect;
   std::map<std::string, ParameterDrift> drift;  // empty without a reference
   bool flagged = false;                         // some parameter's drift is flagged
+  // The record's `data` cell and input (the hashes of the log and reference it was
+  // computed from), which MatchManifest compares with the manifest row.
+  std::string data;
+  JointInput input;
+  // MatchManifest: the record is not of the manifest row's current files; the row then
+  // has no values, and `error` says what changed.
+  bool stale = false;
 };
 
 // Reads every record of a result folder (files DIR/*.json of kind kFleetRecordKind) and
@@ -35,12 +43,15 @@ std::vector<FleetRow> ReadFleet(const std::string& folder, const DriftOptions& d
 
 // The rows of `manifest`'s joints only, one per joint, in ReadFleet's order: a joint
 // without a record gets a failed row saying that it has no result yet (its shard has not
-// run, or stopped before it), and records of joints not in the manifest are left out.
+// run, or stopped before it), and records of joints not in the manifest are left out. A
+// record whose log or reference hash differs from that of the row's files now (the row
+// names another log, or the log or reference changed since; batch would compute it
+// again) gets a failed row marked stale that says so. Reads every matched row's files.
 std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Manifest& manifest);
 
 // The merge JSON of the contract: {"joints": [...], "summary": {...}, "drift_options"}.
-// Each joint has joint, rms, params, error, flagged, drift (name -> change, relative, z,
-// flagged, reference, value), metadata, command, and missing_effect where diagnosed.
+// Each joint has joint, rms, params, error, flagged, stale, drift (name -> change, relative,
+// z, flagged, reference, value), metadata, command, and missing_effect where diagnosed.
 nlohmann::json FleetToJson(const std::vector<FleetRow>& rows, const DriftOptions& drift);
 
 // One CSV line per joint in the same order: joint, flagged, error, rms, missing_effect,

@@ -17,6 +17,8 @@ struct JointInput {
   std::string reference_hash;  // ContentHash of the reference; empty when none
 
   nlohmann::json ToJson() const;
+  // The inverse of ToJson; a key that is missing or not a string reads as empty.
+  static JointInput FromJson(const nlohmann::json& json);
   bool operator==(const JointInput& other) const;
 };
 
