@@ -17,7 +17,10 @@ struct TunerOptions {
   // scenarios run in parallel; "ga+nlopt:ALG[:LOCAL]": the GA, then NLopt polishing its
   // best with the last polish_share of the budget.
   std::string optimizer = "ga";
-  std::int64_t budget = 1200;     // objective evaluations (each runs every scenario), >= 10
+  // Objective evaluations of the search (each runs every scenario), a hard cap, >= 10; with
+  // the GA its share must hold one generation, population evaluations (Validate names the
+  // smallest budget that does). Evaluating the start and the result comes on top.
+  std::int64_t budget = 1200;
   std::uint64_t seed = 1;
   int threads = 0;                // 0: all cores
   int population = 24;            // GA population, >= 4 (two islands)
@@ -35,6 +38,9 @@ struct TuneResult {
   std::vector<double> start, tuned;  // variable values, in the objective's variable order
   Evaluation before, after;          // the objective at start and tuned
   std::int64_t evaluations = 0;      // objective evaluations made by the search
+  // The best objective the search has found after each GA generation, then (ga+nlopt,
+  // nlopt) after each NLopt evaluation; the start's objective is `before`, not in it.
+  std::vector<double> objective_history;
   double seconds = 0.0;
   std::string termination;           // per stage, in words
   std::vector<std::string> unmet;    // requirements the tuned gains do not meet, by name
