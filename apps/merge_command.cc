@@ -52,8 +52,10 @@ void AddMergeCommand(CLI::App& app, Runner* runner) {
       "\nExample:\n"
       "  frictune merge results --manifest fleet.csv --json fleet.json --csv fleet.csv");
   command->add_option("DIR", options->folder, "Folder written by frictune batch --out")->required();
-  command->add_option("--json", options->json_path, "Write the fleet table as JSON to FILE");
-  command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE");
+  command->add_option("--json", options->json_path, "Write the fleet table as JSON to FILE")
+      ->check(OutputFile());
+  command->add_option("--csv", options->csv_path, "Write the fleet table as CSV to FILE")
+      ->check(OutputFile());
   command->add_option("--manifest", options->manifest_path,
                       "One row per joint of this manifest: a joint without a result is a\n"
                       "failed row, as is a stale one (computed from another log, or from a log\n"

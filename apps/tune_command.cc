@@ -53,7 +53,8 @@ void ApplyRequirement(const std::string& text, ObjectiveSettings* settings) {
                                    ? nlohmann::json()
                                    : nlohmann::json::parse(text.substr(equals + 1), nullptr, false);
   if (!limit.is_number()) throw std::invalid_argument("'" + text + "' must be NAME=NUMBER");
-  ApplyObjectiveJson({{"requirements", {{text.substr(0, equals), limit}}}}, "--require", settings);
+  ApplyObjectiveJson({{"requirements", {{text.substr(0, equals), limit}}}}, "'" + text + "'",
+                     settings);
 }
 
 struct Setup {
@@ -241,7 +242,8 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
       "Variables (--variables): anftsm k,k1,k2,gamma,delta (+a1,a2,eta); smc lambda,k,\n"
       "switching_gain,delta; tsm alpha,...; ntsm beta,...; pid kp,ki,kd; or KEY:LO:HI[:log].\n"
       "-o writes a configuration for 'frictune simulate --config'; with a scenario's --set\n"
-      "list (in --json) it reproduces that scenario's reported metrics.\n"
+      "list (in --json) it reproduces that scenario's reported metrics, but for a scenario\n"
+      "with an identified compensation, whose fit is made in memory.\n"
       "Exit 1 when a requirement cannot be met (named on stderr).\n"
       "\nExample:\n  frictune tune --controller anftsm --optimizer ga+nlopt:LN_BOBYQA --budget 1200 "
       "--seed 1 --json tune.json -o tuned.json");
@@ -280,10 +282,12 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
   command->add_option("--duration", options->duration,
                       "Duration of each default scenario [s]")
       ->capture_default_str();
-  command->add_option("--json", options->json_path, "Write gains, objectives and metrics as JSON");
+  command->add_option("--json", options->json_path, "Write gains, objectives and metrics as JSON")
+      ->check(OutputFile());
   AddReportOption(*command, &options->report_path);
   command->add_option("-o,--output", options->output_path,
-                      "Write the tuned configuration for 'frictune simulate --config'");
+                      "Write the tuned configuration for 'frictune simulate --config'")
+      ->check(OutputFile());
   command->callback([options, runner] {
     const auto check = [](const char* option, const auto& validate) {
       try {

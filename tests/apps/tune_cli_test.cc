@@ -117,6 +117,9 @@ TEST(TuneCli, BadValuesAreUsageErrorsNamingOptionAndValue) {
   const CommandResult requirement = testing::Frictune("tune --require overshoot=3");
   EXPECT_EQ(requirement.exit_code, 2);
   EXPECT_NE(requirement.output.find("overshoot"), std::string::npos) << requirement.output;
+  // The option is named once, then the value given.
+  EXPECT_EQ(requirement.output.rfind("error: --require: 'overshoot=3': ", 0), 0u)
+      << requirement.output;
 }
 
 }  // namespace

@@ -108,6 +108,10 @@ TEST(TuneScenarios, AFileNamesTheBadScenarioAndKey) {
   EXPECT_NE(message(nlohmann::json::parse(R"([{"name": "x", "colour": 1}])")).find("colour"),
             std::string::npos);
   EXPECT_NE(message(nlohmann::json::array()).find("non-empty"), std::string::npos);
+  // A scenario that ran another controller would not see the gains tuned.
+  EXPECT_NE(message(nlohmann::json::parse(R"([{"name": "a", "set": {"controller": {"kind": "pid"}}}])"))
+                .find("s.json: scenario 'a': sets controller.kind, which --controller decides"),
+            std::string::npos);
 }
 
 // Found by fuzz_tune_scenarios: a name that is not a string escaped as a JSON type error.

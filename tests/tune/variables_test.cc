@@ -52,6 +52,10 @@ TEST(TunedVariables, RejectsBadItemsNamingThem) {
   EXPECT_NE(message("controller.kind:0:1").find("not a real-valued"), std::string::npos);
   EXPECT_NE(message("pid.kp:0:100:log").find("lower > 0"), std::string::npos);
   EXPECT_NE(message("kp,kp").find("twice"), std::string::npos);
+  // Another controller's gain would change nothing of a pid run.
+  EXPECT_EQ(message("anftsm.k:1:100"),
+            "tuned variable anftsm.k is a gain of anftsm, while the controller tuned is pid: it "
+            "would change nothing");
   EXPECT_THROW(DefaultVariables("lqr"), std::invalid_argument);
 }
 

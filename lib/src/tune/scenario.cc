@@ -102,6 +102,12 @@ std::vector<TuneScenario> ScenariosFromJson(const nlohmann::json& list, const st
     }
     scenario.config = base;
     scenario.overrides = entry.value("set", nlohmann::json::object());
+    if (scenario.overrides.is_object() && scenario.overrides.contains("controller") &&
+        scenario.overrides["controller"].is_object() &&
+        scenario.overrides["controller"].contains("kind")) {
+      Reject(where, "sets controller.kind, which --controller decides for every scenario: the "
+                    "gains tuned would not reach a scenario that runs another controller");
+    }
     ApplyConfigJson(scenario.overrides, where, &scenario.config);
     try {
       ResolveFriction(&scenario.config);

@@ -112,6 +112,15 @@ std::vector<TunedVariable> ParseVariables(const std::string& list, const std::st
       variable = Variable(parts[0], parts[0], ParseBound(item, parts[1]), ParseBound(item, parts[2]),
                           parts.size() == 4);
       NumericField(fields, variable.key);
+      // Another controller's gain changes nothing of the run of this one.
+      const std::string section = variable.key.substr(0, variable.key.find('.'));
+      for (const char* other : {"anftsm", "smc", "tsm", "ntsm", "pid"}) {
+        if (section == other && section != controller) {
+          throw std::invalid_argument("tuned variable " + variable.key + " is a gain of " + other +
+                                      ", while the controller tuned is " + controller +
+                                      ": it would change nothing");
+        }
+      }
     } else {
       throw std::invalid_argument("tuned variable '" + item +
                                   "' must be a name or KEY:LOWER:UPPER[:log]");
