@@ -279,16 +279,16 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
   command->add_option("--require", options->requirements,
                       "NAME=LIMIT: convergence_time [s], max_abs_current [A], chattering [A/s]")
       ->allow_extra_args(false);
-  command->add_option("--duration", options->duration,
-                      "Duration of each default scenario [s]")
-      ->capture_default_str();
+  CLI::Option* duration = command->add_option("--duration", options->duration,
+                                               "Duration of each default scenario [s]")
+                             ->capture_default_str();
   command->add_option("--json", options->json_path, "Write gains, objectives and metrics as JSON")
       ->check(OutputFile());
   AddReportOption(*command, &options->report_path);
   command->add_option("-o,--output", options->output_path,
                       "Write the tuned configuration for 'frictune simulate --config'")
       ->check(OutputFile());
-  command->callback([options, runner] {
+  command->callback([options, runner, duration] {
     const auto check = [](const char* option, const auto& validate) {
       try {
         validate();
@@ -296,6 +296,12 @@ void AddTuneCommand(CLI::App& app, Runner* runner) {
         throw CLI::ValidationError(option, error.what());
       }
     };
+    // A scenario file sets its own durations: a --duration it would not read is a mistake.
+    if (duration->count() > 0 && !options->scenarios_path.empty()) {
+      throw CLI::ValidationError("--duration", "applies to the default scenarios, while a "
+                                               "--scenarios file sets each scenario's "
+                                               "scenario.duration");
+    }
     // Each option checked alone, so that the message names the option that is wrong.
     const TunerOptions given = options->tuner;
     const auto check_one = [&check](const char* option, auto set) {

@@ -117,6 +117,13 @@ TEST(TuneCli, BadValuesAreUsageErrorsNamingOptionAndValue) {
   const CommandResult requirement = testing::Frictune("tune --require overshoot=3");
   EXPECT_EQ(requirement.exit_code, 2);
   EXPECT_NE(requirement.output.find("overshoot"), std::string::npos) << requirement.output;
+  // A --duration the scenario file would not read is refused, not ignored.
+  const CommandResult duration = testing::Frictune(
+      "tune --duration 2 --scenarios " + testing::SourcePath("data/tune_scenarios.json"));
+  EXPECT_EQ(duration.exit_code, 2);
+  EXPECT_NE(duration.output.find("--duration: applies to the default scenarios"),
+            std::string::npos)
+      << duration.output;
   // The option is named once, then the value given.
   EXPECT_EQ(requirement.output.rfind("error: --require: 'overshoot=3': ", 0), 0u)
       << requirement.output;
