@@ -169,8 +169,16 @@ int RunSimulate(const SimulateOptions& options) {
       config.friction_compensation != "model" && config.friction_compensation != "on") {
     PrintWarnings(config.compensation_friction.model.notes);
   }
-  const SimulationResult result = NamingTheSource([&config] { return Simulate(config); }, config,
-                                                  settings, options.config_path);
+  const SimulationResult result = NamingTheSource(
+      [&config] {
+        // On a terminal, how far a long run has come; the line is gone when it ends.
+        Progress progress(true);
+        const std::string of = " of " + Format("%g", config.scenario.duration) + " s simulated";
+        return Simulate(config, [&](double time) {
+          progress.Update("simulate: " + Format("%.0f", time) + of);
+        });
+      },
+      config, settings, options.config_path);
   if (!options.csv_path.empty()) {
     WriteFileAtomically(options.csv_path, FormatTrajectoryCsv(result.trajectory));
   }

@@ -6,4 +6,5 @@ target_sources(frictune_tests PRIVATE
   metrics_test.cc
   reference_test.cc
   rk4_test.cc
+  simulation_test.cc
   unmodelled_effects_test.cc)

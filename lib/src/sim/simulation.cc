@@ -89,7 +89,8 @@ void RunClosedLoop(const SimulationConfig& given, const Simulator::SampleSink& s
 
 }  // namespace
 
-SimulationResult Simulate(const SimulationConfig& config) {
+SimulationResult Simulate(const SimulationConfig& config,
+                          const std::function<void(double time)>& progress) {
   // Every sample is kept: a run whose samples would fill half the machine's memory is
   // refused before it starts, rather than ending in an allocation failure.
   const double samples =
@@ -114,6 +115,7 @@ SimulationResult Simulate(const SimulationConfig& config) {
                 [&](const TrajectorySample& sample) {
                   result.trajectory.push_back(sample);
                   metrics.Add(sample);
+                  if (progress && result.trajectory.size() % 10000 == 0) progress(sample.time);
                   return true;
                 },
                 &result.inertia, &result.nominal_inertia);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,9 +36,11 @@ struct SimulationResult {
   double nominal_inertia = 0.0;  // the controller's J [kg*m^2]
 };
 
-// Builds everything from the configuration, runs the closed loop and measures it.
-// Throws std::invalid_argument naming the first bad setting by its key.
-SimulationResult Simulate(const SimulationConfig& config);
+// Builds everything from the configuration, runs the closed loop and measures it, calling
+// `progress` (when given) with the simulated time every 10,000 samples. Throws
+// std::invalid_argument naming the first bad setting by its key.
+SimulationResult Simulate(const SimulationConfig& config,
+                          const std::function<void(double time)>& progress = nullptr);
 
 // The closed loop of Simulate, each sample handed to `sink` and none kept: what a caller
 // that needs only figures of merit runs (feed a MetricsAccumulator), on a configuration
