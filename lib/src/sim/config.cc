@@ -53,9 +53,13 @@ void Assign(const ConfigField& field, const nlohmann::json& value) {
           // A whole number, also as a JSON writer may put it: 4.0, 1e3.
           const double number = value.is_number() ? value.get<double>() : 0.5;
           const double limit = std::is_same_v<T, int> ? 0x1p31 : 0x1p64;  // beyond the type
-          const bool whole =
-              value.is_number() && std::floor(number) == number && std::abs(number) < limit;
-          if (!whole) RejectType(key, "a whole number", seen);
+          if (!value.is_number() || std::floor(number) != number) {
+            RejectType(key, "a whole number", seen);
+          }
+          if (std::abs(number) >= limit) {
+            RejectType(key, std::is_same_v<T, int> ? "a whole number below 2^31"
+                                                   : "a whole number below 2^64", seen);
+          }
           const bool negative = value.is_number_float() ? number < 0.0
                                                         : !value.is_number_unsigned() &&
                                                               value.get<long long>() < 0;
