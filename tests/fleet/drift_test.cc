@@ -111,6 +111,16 @@ TEST(EstimatesFromFitJson, NamesTheSourceOfABadFit) {
   }
   EXPECT_THROW(EstimatesFromFitJson(nlohmann::json{{"params", {{"Fc_pos", "high"}}}}, "x"),
                std::invalid_argument);
+  // A batch record of a failed joint is named as one, with its error.
+  try {
+    EstimatesFromFitJson(nlohmann::json{{"result", nullptr}, {"error", "j7.csv: cannot open file"}},
+                         "ref/j7.json");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "ref/j7.json: a record whose analysis failed, so it has no fit to compare with "
+              "(j7.csv: cannot open file)");
+  }
 }
 
 TEST(DriftOptions, RejectsNegativeThresholds) {

@@ -54,6 +54,12 @@ ParameterEstimates EstimatesFromFitJson(const nlohmann::json& json, const std::s
       json.is_object() && json.contains("result") && json.at("result").is_object()
           ? json.at("result")
           : json;
+  // A batch record of a joint whose analysis failed holds its error and no fit.
+  if (json.is_object() && json.contains("result") && json.at("result").is_null() &&
+      json.contains("error") && json.at("error").is_string()) {
+    throw std::invalid_argument(source + ": a record whose analysis failed, so it has no fit "
+                                "to compare with (" + json.at("error").get<std::string>() + ")");
+  }
   if (!fit.is_object() || !fit.contains("params") || !fit.at("params").is_object()) {
     throw std::invalid_argument(source + ": no 'params' object (expected an identify JSON)");
   }
