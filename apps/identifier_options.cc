@@ -245,7 +245,7 @@ void CheckMethods(const std::string& option, const std::vector<std::string>& met
   }
 }
 
-void CheckOptionsApply(const CLI::App& command, const std::string& option,
+void CheckOptionsApply(const CLI::App& command, const std::string& methods_option,
                        const std::vector<std::string>& methods, const IdentifierSettings& settings) {
   const GeneticAlgorithm::Options& ga = settings.pipeline.ga;
   // Each island breeds apart, and selection needs two parents in every one.
@@ -261,7 +261,7 @@ void CheckOptionsApply(const CLI::App& command, const std::string& option,
             std::to_string(2 * ga.islands) + " or more, or lower --islands (1 = one population)");
   }
   // The methods are checked before the warnings, which would be noise beside their error.
-  CheckMethods(option, methods, settings);
+  CheckMethods(methods_option, methods, settings);
   for (const StageGroup& kind : {kGa, kCeres, kNlopt}) {
     if (AnyStage(methods, kind)) continue;
     for (const CLI::Option* option : command.get_options()) {

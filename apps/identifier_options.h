@@ -37,9 +37,9 @@ void AddIdentifierOptions(CLI::App& command, IdentifierSettings* settings);
 
 // After parsing, for the methods chosen: a GA too small for its islands is a usage error
 // that says what to change (throws CLI::ValidationError naming --population), then the
-// methods are checked (CheckMethods, naming `option`), and each option given for a kind
-// of stage none of the methods has is a printed warning.
-void CheckOptionsApply(const CLI::App& command, const std::string& option,
+// methods are checked (CheckMethods, naming `methods_option`), and each option given for
+// a kind of stage none of the methods has is a printed warning.
+void CheckOptionsApply(const CLI::App& command, const std::string& methods_option,
                        const std::vector<std::string>& methods, const IdentifierSettings& settings);
 
 // Whether any method's result depends on --seed: a GA stage or a stochastic NLopt
