@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "frictune/data/parse_number.h"
 #include "frictune/fleet/joint_files.h"
 #include "frictune/fleet/result_store.h"
 
@@ -170,9 +171,7 @@ std::string Staleness(const FleetRow& row, const ManifestEntry& entry) {
   if (files.reference_hash != row.input.reference_hash) {
     changes.push_back("the reference has changed since");
   }
-  std::string text;
-  for (const std::string& change : changes) text += (text.empty() ? "" : "; ") + change;
-  return text;
+  return JoinText(changes, "; ");
 }
 
 std::vector<FleetRow> MatchManifest(const std::vector<FleetRow>& rows, const Manifest& manifest) {

@@ -1,14 +1,11 @@
 #include "frictune/friction/model_json.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
+#include "frictune/data/csv_text.h"
 #include "frictune/data/nearest_names.h"
 #include "frictune/data/parse_number.h"
 
@@ -180,16 +177,9 @@ ParameterizedModel ParameterizedModelFromJson(const nlohmann::json& json,
 }
 
 nlohmann::json ReadJsonFile(const std::string& path) {
-  std::error_code status;
-  if (std::filesystem::is_directory(path, status)) {
-    throw std::invalid_argument(path + ": is a directory, not a file");
-  }
-  std::ifstream file(path);
-  if (!file) {
-    throw std::invalid_argument(path + ": cannot open file (" + std::strerror(errno) + ")");
-  }
+  const std::string text = ReadTextFile(path);  // names a missing file or a folder
   try {
-    return nlohmann::json::parse(file);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {  // a syntax error, a number too large
     throw std::invalid_argument(path + ": not valid JSON (" + error.what() + ")");
   }
