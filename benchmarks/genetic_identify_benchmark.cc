@@ -166,31 +166,19 @@ BENCHMARK(BM_Ga)->ArgNames({"paper", "threads"})
     ->Unit(benchmark::kMillisecond)->Iterations(kSeeds);
 
 // The same GA on the base model written out by hand, as frictune did before the
-// composable model: the vectorised branch terms called directly, ln vs decoded inline.
-// BM_Ga/paper:0/threads:1 over this is what the model's layout and dispatch cost the GA.
+// composable model: the vectorised branch terms called directly, on the box of the
+// base model's eight parameters with ln vs searched. BM_Ga/paper:0/threads:1 over this
+// is what the model's layout and dispatch cost the GA.
 BoxProblem BasePathBox() {
   const ModelObjective& objective = Table2().objective;
   BoxProblem box;
   box.lower = Table2().bounds.lower;
   box.upper = Table2().bounds.upper;
-  for (int i : {StribeckParameters::kVsPos, StribeckParameters::kVsNeg}) {
-    box.lower[i] = std::log(box.lower[i]);
-    box.upper[i] = std::log(box.upper[i]);
-  }
-  auto decode = [](const double* z, double* x) {
-    for (int i = 0; i < StribeckParameters::kSize; ++i) x[i] = z[i];
-    x[StribeckParameters::kVsPos] = std::exp(z[StribeckParameters::kVsPos]);
-    x[StribeckParameters::kVsNeg] = std::exp(z[StribeckParameters::kVsNeg]);
-  };
-  box.cost = [&objective, decode](const double* z) {
-    double x[StribeckParameters::kSize];
-    decode(z, x);
-    return objective.Cost(x);
-  };
+  box.log_scale.assign(StribeckParameters::kSize, false);
+  box.log_scale[StribeckParameters::kVsPos] = box.log_scale[StribeckParameters::kVsNeg] = true;
+  box.cost = [&objective](const double* x) { return objective.Cost(x); };
   box.block_of = {0, 0, 0, 0, 1, 1, 1, 1};
-  box.block_cost = [&objective, decode](int branch, const double* z) {
-    double x[StribeckParameters::kSize];
-    decode(z, x);
+  box.block_cost = [&objective](int branch, const double* x) {
     return objective.BlockCost(branch, x);
   };
   return box;
@@ -323,6 +311,7 @@ BENCHMARK(BM_GaAgainstFloorBySize)->ArgName("samples")->Arg(30)->Arg(100)->Arg(3
 void BM_BreedingAlone(benchmark::State& state) {
   const std::vector<std::int64_t>& evaluations = GaEvaluations(kFrictune);
   const BoxProblem box = BasePathBox();
+  const internal::GeneLayout genes(box.lower, box.upper, box.block_of, box.log_scale);
   const GeneticAlgorithm::Options options;
   const int d = box.Dimension();
   const int blocks = box.Blocks();
@@ -335,12 +324,15 @@ void BM_BreedingAlone(benchmark::State& state) {
     std::vector<internal::Rng> streams;
     for (int k = 0; k < options.islands; ++k) {
       streams.emplace_back(1000 * (run + 1) + k);
-      parents.emplace_back(size, d, blocks);
-      children.emplace_back(size, d, blocks);
+      parents.emplace_back(size, d, blocks, genes.log_genes);
+      children.emplace_back(size, d, blocks, genes.log_genes);
       for (int i = 0; i < size; ++i) {
         double* x = parents[k].Genes(i);
         for (int j = 0; j < d; ++j) {
-          x[j] = box.lower[j] + internal::UnitDraw(streams[k]) * (box.upper[j] - box.lower[j]);
+          genes.Set(j,
+                    genes.lower[j] +
+                        internal::UnitDraw(streams[k]) * (genes.upper[j] - genes.lower[j]),
+                    x);
         }
         double* terms = parents[k].Terms(i);
         for (int b = 0; b < blocks; ++b) terms[b] = box.block_cost(b, x);
@@ -351,8 +343,7 @@ void BM_BreedingAlone(benchmark::State& state) {
     for (int t = 1; t < options.generations; ++t) {
       const double p_m = internal::MutationProbability(options, t - 1);
       for (int k = 0; k < options.islands; ++k) {
-        internal::Breed(options, p_m, box.lower.data(), box.upper.data(), box.block_of.data(),
-                        streams[k], parents[k], &children[k]);
+        internal::Breed(options, p_m, genes, streams[k], parents[k], &children[k]);
         std::swap(parents[k], children[k]);
       }
     }

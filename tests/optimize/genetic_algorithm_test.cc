@@ -340,12 +340,63 @@ TEST(GeneticAlgorithm, RejectsBadSettingsNamingTheValue) {
   EXPECT_THROW(GeneticAlgorithm{options}, std::invalid_argument);
 }
 
+// Two terms of a cost over x in [1e-3, 10] x [1e-4, 1] x [-1, 1]: (ln x0 - ln 0.2)^2 +
+// (ln x1 - ln 0.003)^2 over the speeds spanning decades and (x2 - 0.3)^2.
+double LogTerm(int block, const double* x) {
+  return block == 0 ? std::pow(std::log(x[0] / 0.2), 2) + std::pow(std::log(x[1] / 0.003), 2)
+                    : std::pow(x[2] - 0.3, 2);
+}
+
+TEST(GeneticAlgorithm, ALogScaleIsTheSameSearchAsTheCostDecodingItself) {
+  // The same problem posed twice: with log_scale, the GA moves ln x0 and ln x1 and hands
+  // the cost x; without, the box is in ln x0 and ln x1 and the cost takes their exp
+  // itself. Same seed, same search, bit for bit.
+  BoxProblem scaled;
+  scaled.lower = {1e-3, 1e-4, -1.0};
+  scaled.upper = {10.0, 1.0, 1.0};
+  scaled.log_scale = {true, true, false};
+  scaled.block_of = {0, 0, 1};
+  scaled.block_cost = LogTerm;
+  scaled.cost = [](const double* x) { return LogTerm(0, x) + LogTerm(1, x); };
+  BoxProblem decoding = scaled;
+  decoding.log_scale.clear();
+  for (int j : {0, 1}) {
+    decoding.lower[j] = std::log(scaled.lower[j]);
+    decoding.upper[j] = std::log(scaled.upper[j]);
+  }
+  auto decode = [](const double* z) {
+    return std::vector<double>{std::exp(z[0]), std::exp(z[1]), z[2]};
+  };
+  decoding.block_cost = [decode](int b, const double* z) { return LogTerm(b, decode(z).data()); };
+  decoding.cost = [decode](const double* z) {
+    const std::vector<double> x = decode(z);
+    return LogTerm(0, x.data()) + LogTerm(1, x.data());
+  };
+  const MinimizeResult on_log = GeneticAlgorithm(SmallRun()).Minimize(scaled);
+  const MinimizeResult decoded = GeneticAlgorithm(SmallRun()).Minimize(decoding);
+  EXPECT_EQ(on_log.x, decode(decoded.x.data()));
+  EXPECT_EQ(on_log.best_cost_history, decoded.best_cost_history);
+  EXPECT_EQ(on_log.evaluations, decoded.evaluations);
+  // And it finds the minimum: within 1e-2 in ln x (SmallRun's 400 generations).
+  EXPECT_NEAR(std::log(on_log.x[0] / 0.2), 0.0, 1e-2);
+  EXPECT_NEAR(std::log(on_log.x[1] / 0.003), 0.0, 1e-2);
+  EXPECT_NEAR(on_log.x[2], 0.3, 1e-2);
+}
+
 TEST(GeneticAlgorithm, RejectsABadProblem) {
   BoxProblem problem = ShiftedSphere();
   problem.upper[1] = -6.0;
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
   problem = ShiftedSphere();
   problem.cost = nullptr;
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  // A log scale for a variable whose box reaches zero or below, or for too few.
+  problem = ShiftedSphere();
+  problem.log_scale = {false, true, false};
+  EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
+  problem.lower[1] = 0.1;
+  EXPECT_NO_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem));
+  problem.log_scale = {false, true};
   EXPECT_THROW(GeneticAlgorithm(SmallRun()).Minimize(problem), std::invalid_argument);
 }
 

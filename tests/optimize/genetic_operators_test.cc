@@ -101,6 +101,12 @@ TEST(GeneticOperators, SelectionIgnoresUnusableCostsAndFavoursZeroCosts) {
   EXPECT_EQ(parents, std::vector<int>(10, 1));
 }
 
+// The genes of a problem on [0, 1]^d, on the linear scale, gene j in term block_of[j].
+GeneLayout UnitGenes(const std::vector<int>& block_of) {
+  const std::vector<double> lower(block_of.size(), 0.0), upper(block_of.size(), 1.0);
+  return GeneLayout(lower, upper, block_of);
+}
+
 // A population in which every gene of every individual differs from every other.
 Population DistinctPopulation(int size, int dimension, int blocks) {
   Population population(size, dimension, blocks);
@@ -120,7 +126,7 @@ double ExchangedShare(double p_c, double* crossed_pairs) {
   Population population = DistinctPopulation(2 * pairs + 1, d, 1);
   const Population before = population;
   Rng rng(7);
-  CrossPairs(p_c, block_of.data(), rng, &population);
+  CrossPairs(p_c, UnitGenes(block_of), rng, &population);
   for (int j = 0; j < d; ++j) EXPECT_EQ(population.Genes(0)[j], before.Genes(0)[j]);
   int exchanged = 0;
   int crossed = 0;
@@ -158,7 +164,7 @@ TEST(GeneticOperators, CrossoverKeepsATermOnlyWhenItsGenesComeWholeFromOneParent
   int swapped_terms = 0;
   for (int trial = 0; trial < 50; ++trial) {
     Population crossed = population;
-    CrossPairs(1.0, block_of.data(), rng, &crossed);
+    CrossPairs(1.0, UnitGenes(block_of), rng, &crossed);
     for (int b = 0; b < 2; ++b) {
       const bool swapped = crossed.Genes(1)[b] == population.Genes(2)[b];
       EXPECT_EQ(crossed.Terms(1)[b], swapped ? 2.0 : 1.0);
@@ -172,7 +178,7 @@ TEST(GeneticOperators, CrossoverKeepsATermOnlyWhenItsGenesComeWholeFromOneParent
   Population mixed = DistinctPopulation(3, 2, 1);
   for (int trial = 0; trial < 50; ++trial) {
     Population crossed = mixed;
-    CrossPairs(1.0, one_term.data(), rng, &crossed);
+    CrossPairs(1.0, UnitGenes(one_term), rng, &crossed);
     const bool first = crossed.Genes(1)[0] == mixed.Genes(2)[0];
     const bool second = crossed.Genes(1)[1] == mixed.Genes(2)[1];
     if (first != second) {
@@ -192,7 +198,7 @@ TEST(GeneticOperators, CrossoverTracksMoreThan64Terms) {
   const Population before = DistinctPopulation(3, d, d);
   Population crossed = before;
   Rng rng(11);
-  CrossPairs(1.0, block_of.data(), rng, &crossed);
+  CrossPairs(1.0, UnitGenes(block_of), rng, &crossed);
   int swapped_beyond_64 = 0;
   for (int j = 0; j < d; ++j) {
     const bool swapped = crossed.Genes(1)[j] == before.Genes(2)[j];
@@ -200,6 +206,42 @@ TEST(GeneticOperators, CrossoverTracksMoreThan64Terms) {
     swapped_beyond_64 += swapped && j >= 64;
   }
   EXPECT_GT(swapped_beyond_64, 0);
+}
+
+TEST(GeneticOperators, ALogGeneHoldsTheExpOfItsCoordinateThroughBreeding) {
+  // Gene 1 on the log scale: its coordinate lies after the point, in [ln 1e-3, ln 10],
+  // and the point holds its exp, which crossover must move with the coordinate and
+  // mutation must recompute.
+  const std::vector<bool> log_scale = {false, true, false};
+  const GeneLayout genes({0.0, 1e-3, 0.0}, {1.0, 10.0, 1.0}, {0, 0, 1}, log_scale);
+  EXPECT_EQ(genes.log_genes, 1);
+  EXPECT_EQ(genes.slot, (std::vector<int>{0, 3, 2}));
+  EXPECT_EQ(genes.lower[1], std::log(1e-3));
+  EXPECT_EQ(genes.upper[1], std::log(10.0));
+  const int size = 41;
+  Population population(size, 3, 2, genes.log_genes);
+  EXPECT_EQ(population.Terms(0), population.Genes(0) + 4);
+  for (int i = 0; i < size; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      genes.Set(j, genes.lower[j] + (i + 1.0) / (size + 1) * (genes.upper[j] - genes.lower[j]),
+                population.Genes(i));
+    }
+  }
+  Rng rng(13);
+  int mutated = 0;
+  for (int round = 0; round < 200; ++round) {
+    CrossPairs(1.0, genes, rng, &population);
+    const Population crossed = population;
+    Mutate(0.2, GeneticAlgorithm::MutationStep::kDecades, genes, rng, &population);
+    for (int i = 0; i < size; ++i) {
+      const double* row = population.Genes(i);
+      ASSERT_EQ(row[1], std::exp(row[3])) << "round " << round << ", individual " << i;
+      EXPECT_GE(row[3], genes.lower[1]);
+      EXPECT_LE(row[3], genes.upper[1]);
+      mutated += row[3] != crossed.Genes(i)[3];
+    }
+  }
+  EXPECT_GT(mutated, 200 * (size - 1) * 0.1);
 }
 
 TEST(GeneticOperators, MutatedGenesAreReflectedIntoTheBox) {
@@ -236,7 +278,7 @@ MutationCount CountMutations(double p_m, GeneticAlgorithm::MutationStep step) {
       std::fill_n(population.Genes(i), d, 0.5);
       std::fill_n(population.Terms(i), 2, 1.0);
     }
-    Mutate(p_m, step, lower.data(), upper.data(), block_of.data(), rng, &population);
+    Mutate(p_m, step, GeneLayout(lower, upper, block_of), rng, &population);
     for (int j = 0; j < d; ++j) EXPECT_EQ(population.Genes(0)[j], 0.5);
     for (int i = 1; i < size; ++i) {
       bool moved[2] = {false, false};
@@ -281,8 +323,8 @@ TEST(GeneticOperators, ATinyMutationProbabilityMutatesNothing) {
   const std::vector<double> lower(3, 0.0), upper(3, 1.0);
   Rng rng(12);
   for (int call = 0; call < 100; ++call) {
-    Mutate(1e-300, GeneticAlgorithm::MutationStep::kUniform, lower.data(), upper.data(),
-           block_of.data(), rng, &population);
+    Mutate(1e-300, GeneticAlgorithm::MutationStep::kUniform, GeneLayout(lower, upper, block_of),
+           rng, &population);
   }
   EXPECT_EQ(population.rows, before.rows);
 }
@@ -315,7 +357,7 @@ TEST(GeneticOperators, BreedingKeepsTheBestParentUnchanged) {
   options.crossover_probability = 1.0;
   Rng rng(10);
   Population children(size, d, 1);
-  Breed(options, 1.0, lower.data(), upper.data(), block_of.data(), rng, parents, &children);
+  Breed(options, 1.0, GeneLayout(lower, upper, block_of), rng, parents, &children);
   for (int j = 0; j < d; ++j) EXPECT_EQ(children.Genes(0)[j], parents.Genes(3)[j]);
   EXPECT_EQ(children.Terms(0)[0], 0.5);
   for (int i = 1; i < size; ++i) {

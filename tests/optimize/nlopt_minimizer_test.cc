@@ -122,6 +122,14 @@ TEST(NloptMinimizer, RejectsBadSettingsAndStarts) {
   EXPECT_THROW(NloptMinimizer{options}, std::invalid_argument);
   EXPECT_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(Rosenbrock(), {0}),
                std::invalid_argument);
+  // A log scale is the GA's to honour; NLopt is given ln x instead.
+  BoxProblem logarithmic = Rosenbrock();
+  logarithmic.lower = {0.1, 0.1};
+  logarithmic.log_scale = {true, false};
+  EXPECT_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(logarithmic, {0.5, 0.5}),
+               std::invalid_argument);
+  logarithmic.log_scale = {false, false};
+  EXPECT_NO_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(logarithmic, {0.5, 0.5}));
   EXPECT_TRUE(NloptMinimizer::IsAlgorithm("GN_CRS2_LM"));
   EXPECT_FALSE(NloptMinimizer::IsAlgorithm("ga"));
 }

@@ -23,6 +23,22 @@ void BoxProblem::Validate() const {
       throw std::invalid_argument(message.str());
     }
   }
+  if (!log_scale.empty()) {
+    if (log_scale.size() != lower.size()) {
+      std::ostringstream message;
+      message << "the problem gives the scale of " << log_scale.size()
+              << " variables, but has " << lower.size();
+      throw std::invalid_argument(message.str());
+    }
+    for (std::size_t i = 0; i < lower.size(); ++i) {
+      if (log_scale[i] && !(lower[i] > 0.0)) {
+        std::ostringstream message;
+        message << "variable " << i << " is on a log scale, so its bounds must be > 0, while ["
+                << lower[i] << ", " << upper[i] << "] was given";
+        throw std::invalid_argument(message.str());
+      }
+    }
+  }
   if (!cost) throw std::invalid_argument("the problem has no cost function");
   if (!block_cost && !block_costs) return;
   if (block_of.size() != lower.size()) {

@@ -98,7 +98,9 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   const int island_count = options_.islands;
   const int generations = options_.generations;
   const int blocks = problem.Blocks();
-  const std::vector<int> block_of = blocks > 1 ? problem.block_of : std::vector<int>(d, 0);
+  const internal::GeneLayout genes(problem.lower, problem.upper,
+                                   blocks > 1 ? problem.block_of : std::vector<int>(d, 0),
+                                   problem.log_scale);
   // Cost terms blocks[n] at points[n]: the problem's split cost, batched when it can
   // be, or its whole cost when it has one term.
   auto term_costs = [&problem, blocks](int count, const int* terms,
@@ -113,7 +115,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
   };
 
   // Island k holds individuals k M / K .. (k + 1) M / K - 1 of the population, drawn
-  // uniformly in the box from its own stream.
+  // uniformly in the box, in search coordinates, from its own stream.
   std::vector<Island> islands(island_count);
   for (int k = 0; k < island_count; ++k) {
     Island& island = islands[k];
@@ -122,15 +124,17 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
                        static_cast<std::uint32_t>(options_.seed >> 32),
                        static_cast<std::uint32_t>(k)};
     island.rng.seed(seed);
-    island.population = internal::Population(size, d, blocks);
-    island.offspring = internal::Population(size, d, blocks);
+    island.population = internal::Population(size, d, blocks, genes.log_genes);
+    island.offspring = internal::Population(size, d, blocks, genes.log_genes);
     for (auto* scratch : {&island.owners, &island.blocks}) scratch->resize(size * blocks);
     island.points.resize(size * blocks);
     island.values.resize(size * blocks);
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < d; ++j) {
-        island.population.Genes(i)[j] =
-            problem.lower[j] + internal::UnitDraw(island.rng) * (problem.upper[j] - problem.lower[j]);
+        genes.Set(j,
+                  genes.lower[j] +
+                      internal::UnitDraw(island.rng) * (genes.upper[j] - genes.lower[j]),
+                  island.population.Genes(i));
       }
     }
   }
@@ -201,8 +205,7 @@ MinimizeResult GeneticAlgorithm::Minimize(const BoxProblem& problem) const {
     const int end = std::min((e + 1) * interval, generations);
     for (int t = e * interval; t < end; ++t) {
       if (t > 0) {
-        internal::Breed(options_, internal::MutationProbability(options_, t - 1),
-                        problem.lower.data(), problem.upper.data(), block_of.data(),
+        internal::Breed(options_, internal::MutationProbability(options_, t - 1), genes,
                         island.rng, island.population, &island.offspring);
         std::swap(island.population, island.offspring);
       }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace frictune::internal {
 namespace {
@@ -24,13 +25,47 @@ int CheckedSize(int size, int dimension) {
   return size;
 }
 
+// Swaps *a and *b when `mask` is all ones (and keeps them when it is zero), by masked
+// XOR of their bit patterns; returns the XOR of the patterns, zero when they were equal.
+std::uint64_t SwapWhere(std::uint64_t mask, double* a, double* b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, a, sizeof x);
+  std::memcpy(&y, b, sizeof y);
+  const std::uint64_t differ = x ^ y;
+  x ^= differ & mask;
+  y ^= differ & mask;
+  std::memcpy(a, &x, sizeof x);
+  std::memcpy(b, &y, sizeof y);
+  return differ;
+}
+
 }  // namespace
 
-Population::Population(int size, int dimension, int blocks)
+GeneLayout::GeneLayout(const std::vector<double>& point_lower,
+                       const std::vector<double>& point_upper, std::vector<int> block_of,
+                       const std::vector<bool>& log_scale)
+    : dimension(static_cast<int>(point_lower.size())),
+      block_of(std::move(block_of)),
+      lower(point_lower),
+      upper(point_upper),
+      slot(dimension) {
+  for (int j = 0; j < dimension; ++j) {
+    const bool log = !log_scale.empty() && log_scale[j];
+    slot[j] = log ? dimension + log_genes++ : j;
+    if (log) {
+      log_gene.push_back(j);
+      lower[j] = std::log(lower[j]);
+      upper[j] = std::log(upper[j]);
+    }
+  }
+}
+
+Population::Population(int size, int dimension, int blocks, int log_genes)
     : size(CheckedSize(size, dimension)),
       dimension(dimension),
+      log_genes(log_genes),
       blocks(blocks),
-      stride((dimension + blocks + kChunk - 1) / kChunk * kChunk),
+      stride((dimension + log_genes + blocks + kChunk - 1) / kChunk * kChunk),
       rows(static_cast<std::size_t>(size) * stride, 0.0),
       costs(size, std::numeric_limits<double>::infinity()) {
   for (int i = 0; i < size; ++i) std::fill_n(Terms(i), blocks, kUnknown);
@@ -98,41 +133,43 @@ void SelectParents(const std::vector<double>& costs, int count, Rng& rng,
   }
 }
 
-void UniformCrossover(double* a, double* b, int dimension, const int* block_of, Rng& rng,
+void UniformCrossover(double* a, double* b, const GeneLayout& genes, Rng& rng,
                       std::uint64_t* swapped, std::uint64_t* kept) {
+  const int* block_of = genes.block_of.data();
+  const int d = genes.dimension;
   // The first 64 terms' bits stay in registers; a problem has rarely more.
   std::uint64_t swapped_low = 0, kept_low = 0;
-  std::uint64_t bits = 0;
-  for (int j = 0; j < dimension; ++j, bits >>= 1) {
-    if (j % 64 == 0) bits = rng();
-    // Swap by masked XOR of the bit patterns: the coin is unpredictable, and a branch on
-    // it would stall the pipeline at every other gene.
-    const std::uint64_t mask = 0 - (bits & 1u);
-    std::uint64_t x, y;
-    std::memcpy(&x, &a[j], sizeof x);
-    std::memcpy(&y, &b[j], sizeof y);
-    const std::uint64_t differ = x ^ y;
-    const std::uint64_t difference = differ & mask;
-    x ^= difference;
-    y ^= difference;
-    const int block = block_of[j];
-    const std::uint64_t moved = difference != 0;
-    const std::uint64_t stayed = (differ & ~mask) != 0;
-    if (block < 64) {
-      swapped_low |= moved << block;
-      kept_low |= stayed << block;
-    } else {
-      swapped[block / 64] |= moved << (block % 64);
-      kept[block / 64] |= stayed << (block % 64);
+  int k = 0;  // the next log gene
+  for (int first = 0; first < d; first += 64) {
+    const std::uint64_t coins = rng();  // one for each of the next 64 genes
+    const int end = std::min(d, first + 64);
+    std::uint64_t bits = coins;
+    for (int j = first; j < end; ++j, bits >>= 1) {
+      // Swap by masks rather than a branch: the coin is unpredictable, and a branch on
+      // it would stall the pipeline at every other gene.
+      const std::uint64_t mask = 0 - (bits & 1u);
+      const std::uint64_t differ = SwapWhere(mask, &a[j], &b[j]);
+      const int block = block_of[j];
+      const std::uint64_t moved = (differ & mask) != 0;
+      const std::uint64_t stayed = (differ & ~mask) != 0;
+      if (block < 64) {
+        swapped_low |= moved << block;
+        kept_low |= stayed << block;
+      } else {
+        swapped[block / 64] |= moved << (block % 64);
+        kept[block / 64] |= stayed << (block % 64);
+      }
     }
-    std::memcpy(&a[j], &x, sizeof x);
-    std::memcpy(&b[j], &y, sizeof y);
+    // Each log gene's search coordinate goes with its value, by its value's coin.
+    for (; k < genes.log_genes && genes.log_gene[k] < end; ++k) {
+      SwapWhere(0 - ((coins >> (genes.log_gene[k] - first)) & 1u), &a[d + k], &b[d + k]);
+    }
   }
   swapped[0] |= swapped_low;
   kept[0] |= kept_low;
 }
 
-void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* population) {
+void CrossPairs(double p_c, const GeneLayout& genes, Rng& rng, Population* population) {
   const int blocks = population->blocks;
   const int words = (blocks + 63) / 64;
   std::uint64_t swapped_one = 0, kept_one = 0;
@@ -149,8 +186,8 @@ void CrossPairs(double p_c, const int* block_of, Rng& rng, Population* populatio
     if (UnitDraw(rng) >= p_c) continue;
     std::fill_n(swapped, words, 0);
     std::fill_n(kept, words, 0);
-    UniformCrossover(population->Genes(k), population->Genes(k + 1), population->dimension,
-                     block_of, rng, swapped, kept);
+    UniformCrossover(population->Genes(k), population->Genes(k + 1), genes, rng, swapped,
+                     kept);
     double* terms_a = population->Terms(k);
     double* terms_b = population->Terms(k + 1);
     // Each term as in its own parent (no gene of it moved), as in the other parent
@@ -184,49 +221,67 @@ double MutateGene(double gene, double lower, double upper, double scale, double 
   return std::clamp(value, lower, upper);
 }
 
-void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const double* lower,
-            const double* upper, const int* block_of, Rng& rng, Population* population) {
+void Mutate(double p_m, GeneticAlgorithm::MutationStep step, const GeneLayout& genes,
+            Rng& rng, Population* population) {
   if (p_m <= 0.0) return;
   // Genes are numbered in 32 bits (a population holds fewer than 2^32, see Population),
   // whose division is cheaper than a 64-bit one.
   const std::uint32_t d = static_cast<std::uint32_t>(population->dimension);
-  const std::uint32_t genes = static_cast<std::uint32_t>(population->size - 1) * d;
+  const std::uint32_t count = static_cast<std::uint32_t>(population->size - 1) * d;
   const double log_keep = std::log1p(-std::min(p_m, 1.0 - 1e-12));
+  // A mutated log gene's value, the exp of its new coordinate, is set after the walk
+  // through the genes, a few at a time: a branch on each random gene's scale would
+  // mispredict and throw away the next skips computed ahead.
+  struct LogValue {
+    double* value;
+    const double* coordinate;
+  };
+  constexpr int kPending = 64;
+  LogValue pending[kPending];
+  int waiting = 0;
+  auto set_values = [&pending, &waiting] {
+    for (int n = 0; n < waiting; ++n) *pending[n].value = std::exp(*pending[n].coordinate);
+    waiting = 0;
+  };
   // `next` is the first gene not yet passed; each mutation skips a geometric number of
   // genes, compared as a double before any conversion, so that the skip of a tiny p_m,
   // beyond every integer type, ends the loop.
   for (std::uint32_t next = 0;;) {
     const double skip = std::floor(std::log1p(-UnitDraw(rng)) / log_keep);
-    if (skip >= static_cast<double>(genes - next)) break;
+    if (skip >= static_cast<double>(count - next)) break;
     const std::uint32_t g = next + static_cast<std::uint32_t>(skip);
     next = g + 1;
     const int i = 1 + static_cast<int>(g / d);
     const int j = static_cast<int>(g % d);
     double* x = population->Genes(i);
-    population->Terms(i)[block_of[j]] = kUnknown;
+    population->Terms(i)[genes.block_of[j]] = kUnknown;
     // One 64-bit draw gives the decade (top three bits) and the step in [-1, 1) (53 low
     // bits).
     const std::uint64_t draw = rng();
     const double uniform = static_cast<double>(draw & ((1ull << 53) - 1)) * 0x1p-52 - 1.0;
     const double scale =
         step == GeneticAlgorithm::MutationStep::kDecades ? kStepScales[draw >> 61] : 1.0;
-    x[j] = MutateGene(x[j], lower[j], upper[j], scale, uniform);
+    const int slot = genes.slot[j];
+    x[slot] = MutateGene(x[slot], genes.lower[j], genes.upper[j], scale, uniform);
+    pending[waiting] = {x + j, x + slot};
+    waiting += slot != j;
+    if (waiting == kPending) set_values();
   }
+  set_values();
 }
 
-void Breed(const GeneticAlgorithm::Options& options, double p_m, const double* lower,
-           const double* upper, const int* block_of, Rng& rng, const Population& parents,
-           Population* children) {
+void Breed(const GeneticAlgorithm::Options& options, double p_m, const GeneLayout& genes,
+           Rng& rng, const Population& parents, Population* children) {
   children->CopyFrom(parents, parents.Best(), 0);
   thread_local std::vector<int> chosen;  // scratch, kept to spare an allocation
   SelectParents(parents.costs, parents.size - 1, rng, &chosen);
   for (int k = 0; k + 1 < parents.size; ++k) children->CopyFrom(parents, chosen[k], k + 1);
-  CrossPairs(options.crossover_probability, block_of, rng, children);
-  Mutate(p_m, options.mutation_step, lower, upper, block_of, rng, children);
+  CrossPairs(options.crossover_probability, genes, rng, children);
+  Mutate(p_m, options.mutation_step, genes, rng, children);
 }
 
 Population Emigrant(const Population& island) {
-  Population migrant(1, island.dimension, island.blocks);
+  Population migrant(1, island.dimension, island.blocks, island.log_genes);
   migrant.CopyFrom(island, island.Best(), 0);
   return migrant;
 }

@@ -143,6 +143,12 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
                                                 std::vector<double> start,
                                                 const CostAndGradient& gradient) const {
   problem.Validate();
+  if (std::find(problem.log_scale.begin(), problem.log_scale.end(), true) !=
+      problem.log_scale.end()) {
+    throw std::invalid_argument(
+        "NloptMinimizer moves every variable on its own scale: pose ln x for a variable "
+        "that needs a log scale rather than setting BoxProblem::log_scale");
+  }
   const unsigned n = static_cast<unsigned>(problem.Dimension());
   if (start.size() != n) {
     throw std::invalid_argument("the start point has " + std::to_string(start.size()) +

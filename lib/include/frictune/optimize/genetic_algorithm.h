@@ -42,6 +42,12 @@ namespace frictune {
 // parent's term. A generation's new terms go to BoxProblem::block_costs in one call when
 // the problem has it. `evaluations` counts the cost calls actually made (terms pro rata),
 // at most M T; the search itself is the same with or without the split or the batch.
+//
+// A variable on a log scale (BoxProblem::log_scale) is searched as ln x: drawn, crossed
+// and mutated in ln x, while each individual keeps x beside it, so that an exp is taken
+// once per mutation of the gene rather than at every cost call, which reads x where it
+// lies. The search is bit for bit the one of a problem posed in ln x whose cost takes
+// the exp itself.
 class GeneticAlgorithm {
  public:
   enum class MutationStep {
