@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -30,7 +31,9 @@ class ModelDerivativesTest : public ::testing::Test {
     std::vector<double> z(lo.size()), x(lo.size());
     // Log-uniform speeds cover the decades of the box; the rest uniform.
     for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(*rng);
-    layout.FromSearch(z.data(), x.data());
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      x[i] = layout[static_cast<int>(i)].scale == SearchScale::kLog ? std::exp(z[i]) : z[i];
+    }
     return x;
   }
 

@@ -30,11 +30,7 @@ bool ParameterBounds::Contains(const std::vector<double>& params) const {
   return true;
 }
 
-ParameterLayout::ParameterLayout(std::vector<ParameterSpec> specs) : specs_(std::move(specs)) {
-  for (int i = 0; i < size(); ++i) {
-    if (specs_[i].scale == SearchScale::kLog) log_scaled_.push_back(i);
-  }
-}
+ParameterLayout::ParameterLayout(std::vector<ParameterSpec> specs) : specs_(std::move(specs)) {}
 
 std::vector<std::string> ParameterLayout::Names() const {
   std::vector<std::string> names;
@@ -147,14 +143,6 @@ std::vector<double> ParameterLayout::ToSearch(const std::vector<double>& params)
     if (specs_[i].scale == SearchScale::kLog) z[i] = std::log(params[i]);
   }
   return z;
-}
-
-void ParameterLayout::FromSearch(const double* z, double* params) const {
-  // A loop rather than std::copy: for a point's few values a call of memmove costs more
-  // than the copy, and the GA decodes millions of points.
-  const std::size_t size = specs_.size();
-  for (std::size_t i = 0; i < size; ++i) params[i] = z[i];
-  for (int i : log_scaled_) params[i] = std::exp(z[i]);
 }
 
 bool ParameterLayout::HasShared() const {

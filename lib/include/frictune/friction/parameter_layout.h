@@ -94,7 +94,6 @@ class ParameterLayout {
 
   // Search coordinates: z = ln p on a log scale, z = p otherwise.
   std::vector<double> ToSearch(const std::vector<double>& params) const;
-  void FromSearch(const double* z, double* params) const;
   // Cost groups for a minimiser that re-evaluates only the groups a point changed
   // (BoxProblem::block_of): {positive -> 0, negative -> 1} when no parameter is shared,
   // every parameter in group 0 otherwise.
@@ -103,7 +102,6 @@ class ParameterLayout {
 
  private:
   std::vector<ParameterSpec> specs_;
-  std::vector<int> log_scaled_;  // indices on a log scale, for FromSearch in the hot path
 };
 
 }  // namespace frictune
