@@ -341,7 +341,7 @@ TEST(GeneticAlgorithm, RejectsBadSettingsNamingTheValue) {
 }
 
 // Two terms of a cost over x in [1e-3, 10] x [1e-4, 1] x [-1, 1]: (ln x0 - ln 0.2)^2 +
-// (ln x1 - ln 0.003)^2 over the speeds spanning decades and (x2 - 0.3)^2.
+// (ln x1 - ln 0.003)^2 for the two variables that span decades, and (x2 - 0.3)^2.
 double LogTerm(int block, const double* x) {
   return block == 0 ? std::pow(std::log(x[0] / 0.2), 2) + std::pow(std::log(x[1] / 0.003), 2)
                     : std::pow(x[2] - 0.3, 2);
