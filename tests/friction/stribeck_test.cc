@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "frictune/friction/friction_model.h"
 #include "test_support.h"
@@ -80,6 +81,9 @@ TEST(Stribeck, NamesUnitsAndScalesFollowEquation27) {
   EXPECT_EQ(layout[3].unit, "N*m*s/rad");
   EXPECT_EQ(layout.IndexOf("vs_neg"), StribeckParameters::kVsNeg);
   EXPECT_EQ(layout[StribeckParameters::kVsPos].scale, SearchScale::kLog);
+  // The speeds alone on the log scale, as a minimiser is handed them.
+  EXPECT_EQ(layout.LogScaled(),
+            (std::vector<bool>{false, false, true, false, false, false, true, false}));
   EXPECT_FALSE(layout[StribeckParameters::kVsPos].linear);
   EXPECT_TRUE(layout[StribeckParameters::kFsNeg].linear);
   EXPECT_EQ(layout[StribeckParameters::kFsNeg].group, ParameterGroup::kNegative);

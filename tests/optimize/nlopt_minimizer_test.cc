@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace frictune {
@@ -42,6 +43,58 @@ TEST(NloptMinimizer, LocalAlgorithmsWithAndWithoutGradientFindTheValleyFloor) {
     EXPECT_LT(result.cost, 1e-8) << algorithm;
     EXPECT_FALSE(result.failed) << algorithm;
     EXPECT_EQ(result.best_cost_history.size(), static_cast<std::size_t>(result.evaluations));
+  }
+}
+
+// A valley along x1 = ln x0 over x0 in [1e-2, 1e2], minimum 0 at (e, 1), with its
+// gradient in x.
+double LogValley(const double* x, double* g) {
+  const double r = x[1] - std::log(x[0]);
+  if (g) {
+    g[0] = -200.0 * r / x[0];
+    g[1] = 200.0 * r - 2.0 * (1.0 - x[1]);
+  }
+  return 100.0 * r * r + std::pow(1.0 - x[1], 2);
+}
+
+TEST(NloptMinimizer, ALogScaleIsTheSameSearchAsTheCostDecodingItself) {
+  // x0 on the log scale, against the same problem posed in z0 = ln x0 whose cost takes
+  // the exp and whose gradient applies the chain rule: the same search, bit for bit,
+  // with and without the gradient, and it finds the minimum.
+  BoxProblem in_x;
+  in_x.lower = {1e-2, -2.0};
+  in_x.upper = {1e2, 2.0};
+  in_x.log_scale = {true, false};
+  in_x.cost = [](const double* x) { return LogValley(x, nullptr); };
+  BoxProblem in_z;
+  in_z.lower = {std::log(1e-2), -2.0};
+  in_z.upper = {std::log(1e2), 2.0};
+  in_z.cost = [](const double* z) {
+    const double x[2] = {std::exp(z[0]), z[1]};
+    return LogValley(x, nullptr);
+  };
+  const auto gradient_in_z = [](const double* z, double* g) {
+    const double x[2] = {std::exp(z[0]), z[1]};
+    const double cost = LogValley(x, g);
+    g[0] *= x[0];
+    return cost;
+  };
+  for (const char* algorithm : {"LN_BOBYQA", "LD_LBFGS", "GN_DIRECT_L"}) {
+    NloptMinimizer::Options options = With(algorithm);
+    options.max_evaluations = 3000;
+    const NloptMinimizer minimizer(options);
+    const NloptMinimizer::Result x = minimizer.Minimize(in_x, {50.0, -1.0}, LogValley);
+    const NloptMinimizer::Result z =
+        minimizer.Minimize(in_z, {std::log(50.0), -1.0}, gradient_in_z);
+    EXPECT_EQ(x.x[0], std::exp(z.x[0])) << algorithm;
+    EXPECT_EQ(x.x[1], z.x[1]) << algorithm;
+    EXPECT_EQ(x.cost, z.cost) << algorithm;
+    EXPECT_EQ(x.evaluations, z.evaluations) << algorithm;
+    EXPECT_EQ(x.best_cost_history, z.best_cost_history) << algorithm;
+    if (std::string(algorithm) != "GN_DIRECT_L") {
+      EXPECT_NEAR(x.x[0], std::exp(1.0), 1e-3) << algorithm;
+      EXPECT_NEAR(x.x[1], 1.0, 1e-4) << algorithm;
+    }
   }
 }
 
@@ -122,14 +175,11 @@ TEST(NloptMinimizer, RejectsBadSettingsAndStarts) {
   EXPECT_THROW(NloptMinimizer{options}, std::invalid_argument);
   EXPECT_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(Rosenbrock(), {0}),
                std::invalid_argument);
-  // A log scale is the GA's to honour; NLopt is given ln x instead.
+  // A log scale over a box that reaches zero.
   BoxProblem logarithmic = Rosenbrock();
-  logarithmic.lower = {0.1, 0.1};
   logarithmic.log_scale = {true, false};
   EXPECT_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(logarithmic, {0.5, 0.5}),
                std::invalid_argument);
-  logarithmic.log_scale = {false, false};
-  EXPECT_NO_THROW(NloptMinimizer(With("LN_BOBYQA")).Minimize(logarithmic, {0.5, 0.5}));
   EXPECT_TRUE(NloptMinimizer::IsAlgorithm("GN_CRS2_LM"));
   EXPECT_FALSE(NloptMinimizer::IsAlgorithm("ga"));
 }

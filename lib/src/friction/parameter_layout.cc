@@ -145,6 +145,12 @@ std::vector<double> ParameterLayout::ToSearch(const std::vector<double>& params)
   return z;
 }
 
+std::vector<bool> ParameterLayout::LogScaled() const {
+  std::vector<bool> log(specs_.size());
+  for (int i = 0; i < size(); ++i) log[i] = specs_[i].scale == SearchScale::kLog;
+  return log;
+}
+
 bool ParameterLayout::HasShared() const {
   for (const auto& spec : specs_) {
     if (spec.group == ParameterGroup::kShared) return true;

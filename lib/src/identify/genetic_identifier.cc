@@ -15,11 +15,7 @@ Fit GeneticIdentifier::Identify(const IdentifyProblem& problem) const {
   box.upper = problem.bounds.upper;
   // The GA searches the layout's scales (ln vs for the Stribeck speeds, which span
   // decades; the value itself elsewhere), or every parameter's value as the paper does.
-  if (scales_ == SearchScales::kLayout) {
-    for (const ParameterSpec& spec : layout.specs()) {
-      box.log_scale.push_back(spec.scale == SearchScale::kLog);
-    }
-  }
+  if (scales_ == SearchScales::kLayout) box.log_scale = layout.LogScaled();
   box.cost = [&objective](const double* p) { return objective.Cost(p); };
   // With no shared parameter the branches are independent terms of J_e: a child keeps a
   // parent's branch term when it inherits that branch's genes unchanged.

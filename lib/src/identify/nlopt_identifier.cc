@@ -1,8 +1,6 @@
 #include "frictune/identify/nlopt_identifier.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <vector>
 
 #include "frictune/identify/initial_guess.h"
@@ -25,20 +23,15 @@ NloptMinimizer::Options MinimizerOptions(const NloptIdentifier::Options& options
   return m;
 }
 
-// The cost as the minimiser sees it: u holds the free parameters in the layout's search
-// coordinates (ln vs for the Stribeck speeds).
-struct Encoding {
-  const ParameterLayout* layout = nullptr;
+// The cost as the minimiser sees it: u holds the free parameters, the others stay as
+// started.
+struct FreeParameters {
   std::vector<double> start;  // the full parameter vector, fixed entries as started
   std::vector<int> free;      // index into `start` of each u
 
-  bool IsLog(int i) const { return (*layout)[i].scale == SearchScale::kLog; }
-
   std::vector<double> Decode(const double* u) const {
     std::vector<double> point = start;
-    for (std::size_t k = 0; k < free.size(); ++k) {
-      point[free[k]] = IsLog(free[k]) ? std::exp(u[k]) : u[k];
-    }
+    for (std::size_t k = 0; k < free.size(); ++k) point[free[k]] = u[k];
     return point;
   }
 };
@@ -59,44 +52,39 @@ Fit NloptIdentifier::Identify(const IdentifyProblem& problem) const {
   const ModelDerivatives derivatives(problem.model, data);
   const auto started = std::chrono::steady_clock::now();
 
-  Encoding encoding;
-  encoding.layout = &layout;
-  encoding.start = problem.start ? ClampToBounds(*problem.start, problem.bounds)
-                                 : DataDerivedGuess(problem.model, data, problem.bounds);
+  FreeParameters parameters;
+  parameters.start = problem.start ? ClampToBounds(*problem.start, problem.bounds)
+                                   : DataDerivedGuess(problem.model, data, problem.bounds);
   const std::vector<bool> fitted = FittedParameters(layout, data);
   for (int i = 0; i < layout.size(); ++i) {
-    if (fitted[i]) encoding.free.push_back(i);
+    if (fitted[i]) parameters.free.push_back(i);
   }
-  const std::size_t n = encoding.free.size();
-  const std::vector<double> lower = layout.ToSearch(problem.bounds.lower);
-  const std::vector<double> upper = layout.ToSearch(problem.bounds.upper);
-  const std::vector<double> start = layout.ToSearch(encoding.start);
+  const std::size_t n = parameters.free.size();
+  // NLopt searches the layout's scales (ln vs for the Stribeck speeds).
+  const std::vector<bool> log_scaled = layout.LogScaled();
   BoxProblem box;
   std::vector<double> u(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const int i = encoding.free[k];
-    box.lower.push_back(lower[i]);
-    box.upper.push_back(upper[i]);
-    u[k] = std::clamp(start[i], lower[i], upper[i]);
+    const int i = parameters.free[k];
+    box.lower.push_back(problem.bounds.lower[i]);
+    box.upper.push_back(problem.bounds.upper[i]);
+    box.log_scale.push_back(log_scaled[i]);
+    u[k] = parameters.start[i];
   }
-  box.cost = [&](const double* x) { return objective.Cost(encoding.Decode(x).data()); };
+  box.cost = [&](const double* x) { return objective.Cost(parameters.Decode(x).data()); };
   const auto cost_and_gradient = [&](const double* x, double* gradient) {
-    const std::vector<double> point = encoding.Decode(x);
+    const std::vector<double> point = parameters.Decode(x);
     std::vector<double> full(point.size());
     const double cost = derivatives.CostAndGradient(point.data(), full.data());
-    for (std::size_t k = 0; k < n; ++k) {
-      // Chain rule through p = exp(u) on a log scale.
-      const int i = encoding.free[k];
-      gradient[k] = full[i] * (encoding.IsLog(i) ? point[i] : 1.0);
-    }
+    for (std::size_t k = 0; k < n; ++k) gradient[k] = full[parameters.free[k]];
     return cost;
   };
-  const double initial_cost = objective.Cost(encoding.start.data());
+  const double initial_cost = objective.Cost(parameters.start.data());
 
   const NloptMinimizer minimizer(MinimizerOptions(options_));
   const NloptMinimizer::Result result = minimizer.Minimize(box, u, cost_and_gradient);
 
-  Fit fit = ScoredFit(problem, Name(), encoding.Decode(result.x.data()));
+  Fit fit = ScoredFit(problem, Name(), parameters.Decode(result.x.data()));
   FitStage stage;
   stage.method = Name();
   stage.termination = result.termination;

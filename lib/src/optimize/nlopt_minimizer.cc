@@ -46,26 +46,56 @@ struct OptDeleter {
 };
 using Opt = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
 
-// The cost as NLopt sees it. Anything thrown inside is caught here, recorded and turned
-// into a forced stop, because an exception must not unwind through NLopt's C frames.
+// The problem's variables as NLopt moves them: z = ln x for a variable on the log scale
+// (BoxProblem::log_scale), z = x otherwise.
+struct Coordinates {
+  std::vector<int> log;  // the variables on the log scale
+
+  explicit Coordinates(const BoxProblem& problem) {
+    for (int j = 0; j < static_cast<int>(problem.log_scale.size()); ++j) {
+      if (problem.log_scale[j]) log.push_back(j);
+    }
+  }
+  std::vector<double> ToSearch(std::vector<double> x) const {
+    for (int j : log) x[j] = std::log(x[j]);
+    return x;
+  }
+  // x of z, into `x`.
+  void FromSearch(const double* z, std::vector<double>* x) const {
+    std::copy(z, z + x->size(), x->begin());
+    for (int j : log) (*x)[j] = std::exp(z[j]);
+  }
+  // The gradient in x into the gradient in z, by the chain rule through x = exp(z).
+  void ChainRule(const std::vector<double>& x, double* slope) const {
+    for (int j : log) slope[j] *= x[j];
+  }
+};
+
+// The cost as NLopt sees it, of z. Anything thrown inside is caught here, recorded and
+// turned into a forced stop, because an exception must not unwind through NLopt's C
+// frames.
 struct Callback {
   const BoxProblem* problem = nullptr;
   const NloptMinimizer::CostAndGradient* gradient = nullptr;
   const NloptMinimizer::Options* options = nullptr;
+  const Coordinates* coordinates = nullptr;
   nlopt_opt opt = nullptr;  // the optimiser running, to stop it
   std::int64_t evaluations = 0;
   double best = HUGE_VAL;
+  std::vector<double> x;       // the point of the z being evaluated
   std::vector<double> best_x;  // NLopt may hand back another point when it fails
   std::vector<double> history;
   std::exception_ptr error;
 
-  double Evaluate(const double* x, double* slope) {
-    const double cost = slope ? (*gradient)(x, slope) : problem->cost(x);
+  double Evaluate(const double* z, double* slope) {
+    coordinates->FromSearch(z, &x);
+    const double cost = slope ? (*gradient)(x.data(), slope) : problem->cost(x.data());
+    if (slope) coordinates->ChainRule(x, slope);
     const double seen = std::isfinite(cost) ? cost : HUGE_VAL;
     ++evaluations;
     if (seen < best || best_x.empty()) {
       best = seen;
-      best_x.assign(x, x + problem->Dimension());
+      best_x = x;
     }
     history.push_back(best);
     if (options->progress && evaluations % options->progress_interval == 0) {
@@ -143,12 +173,6 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
                                                 std::vector<double> start,
                                                 const CostAndGradient& gradient) const {
   problem.Validate();
-  if (std::find(problem.log_scale.begin(), problem.log_scale.end(), true) !=
-      problem.log_scale.end()) {
-    throw std::invalid_argument(
-        "NloptMinimizer moves every variable on its own scale: pose ln x for a variable "
-        "that needs a log scale rather than setting BoxProblem::log_scale");
-  }
   const unsigned n = static_cast<unsigned>(problem.Dimension());
   if (start.size() != n) {
     throw std::invalid_argument("the start point has " + std::to_string(start.size()) +
@@ -165,17 +189,23 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
     start[k] = std::min(std::max(start[k], problem.lower[k]), problem.upper[k]);
   }
   const auto started = std::chrono::steady_clock::now();
+  const Coordinates coordinates(problem);
+  const std::vector<double> lower = coordinates.ToSearch(problem.lower);
+  const std::vector<double> upper = coordinates.ToSearch(problem.upper);
+  std::vector<double> z = coordinates.ToSearch(std::move(start));
 
   Callback callback;
   callback.problem = &problem;
   callback.gradient = &gradient;
   callback.options = &options_;
+  callback.coordinates = &coordinates;
+  callback.x.resize(n);
   Opt opt(nlopt_create(AlgorithmFromName(options_.algorithm), n));
   Opt local;
   callback.opt = opt.get();
   nlopt_srand(options_.seed);
-  Check(nlopt_set_lower_bounds(opt.get(), problem.lower.data()), opt.get(), "the lower bounds");
-  Check(nlopt_set_upper_bounds(opt.get(), problem.upper.data()), opt.get(), "the upper bounds");
+  Check(nlopt_set_lower_bounds(opt.get(), lower.data()), opt.get(), "the lower bounds");
+  Check(nlopt_set_upper_bounds(opt.get(), upper.data()), opt.get(), "the upper bounds");
   Check(nlopt_set_min_objective(opt.get(), &Callback::Function, &callback), opt.get(),
         "the objective");
   // A global algorithm samples the box without looking at the start, which is counted
@@ -189,10 +219,10 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
     Check(nlopt_set_local_optimizer(opt.get(), local.get()), opt.get(), "the local optimizer");
   }
 
-  if (evaluates_start) callback.Evaluate(start.data(), nullptr);
+  if (evaluates_start) callback.Evaluate(z.data(), nullptr);
   double cost = callback.best;
   const nlopt_result status =
-      budget > 0 ? nlopt_optimize(opt.get(), start.data(), &cost) : NLOPT_MAXEVAL_REACHED;
+      budget > 0 ? nlopt_optimize(opt.get(), z.data(), &cost) : NLOPT_MAXEVAL_REACHED;
   if (callback.error) std::rethrow_exception(callback.error);
   if (status == NLOPT_INVALID_ARGS && !nlopt_get_errmsg(opt.get())) {
     // NLopt says no more when an algorithm was left out of its build (StoGO and AGS are
@@ -207,7 +237,12 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
 
   Result result;
   const bool seen_better = !callback.best_x.empty() && callback.best < cost;
-  result.x = seen_better ? callback.best_x : start;
+  if (seen_better) {
+    result.x = callback.best_x;
+  } else {
+    result.x.resize(n);
+    coordinates.FromSearch(z.data(), &result.x);
+  }
   result.cost = seen_better ? callback.best : cost;
   result.evaluations = callback.evaluations;
   result.iterations = static_cast<int>(std::min<std::int64_t>(callback.evaluations, 2000000000));

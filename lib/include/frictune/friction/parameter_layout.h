@@ -94,6 +94,8 @@ class ParameterLayout {
 
   // Search coordinates: z = ln p on a log scale, z = p otherwise.
   std::vector<double> ToSearch(const std::vector<double>& params) const;
+  // Which parameters are searched on the log scale, as BoxProblem::log_scale takes them.
+  std::vector<bool> LogScaled() const;
   // Cost groups for a minimiser that re-evaluates only the groups a point changed
   // (BoxProblem::block_of): {positive -> 0, negative -> 1} when no parameter is shared,
   // every parameter in group 0 otherwise.

@@ -15,7 +15,7 @@ struct BoxProblem {
   // Optional: the variables a minimiser moves on a logarithmic scale, ln x_j between
   // ln lower_j and ln upper_j (both bounds then > 0), for one that spans decades; the
   // cost still receives x_j. Empty: every variable on its own scale. GeneticAlgorithm
-  // honours it; NloptMinimizer refuses a problem that sets it.
+  // and NloptMinimizer honour it.
   std::vector<bool> log_scale;
   // Cost of a point inside the box. Called from several threads at once, so it must not
   // modify shared state. A non-finite cost counts as the worst possible.

@@ -16,7 +16,9 @@ namespace frictune {
 // (G_MLSL_LDS, AUGLAG, ...) that run `local_algorithm` inside. The cost is evaluated on
 // the calling thread, one point at a time. An exception thrown by the cost or gradient is
 // caught inside NLopt's C callback, stops the run and is rethrown from Minimize; it never
-// unwinds through NLopt. A non-finite cost reaches NLopt as +infinity, the worst.
+// unwinds through NLopt. A non-finite cost reaches NLopt as +infinity, the worst. NLopt
+// moves a variable on the log scale (BoxProblem::log_scale) as ln x; the cost, the
+// gradient, the start and the result are in x.
 class NloptMinimizer {
  public:
   struct Options {
@@ -35,7 +37,7 @@ class NloptMinimizer {
     int progress_interval = 100;                // >= 1
   };
 
-  // The cost at x, with its gradient written to gradient[0 .. n-1].
+  // The cost at x, with its gradient with respect to x written to gradient[0 .. n-1].
   using CostAndGradient = std::function<double(const double* x, double* gradient)>;
 
   // What NLopt returned, beside the common result.
@@ -47,8 +49,8 @@ class NloptMinimizer {
   explicit NloptMinimizer(Options options);
 
   // Starts from `start` (moved into the box); a global algorithm, which samples the box
-  // instead, has `start` evaluated first, so its result is never worse than `start`. `gradient` is required by the LD_
-  // algorithms and ignored by the others. Throws std::invalid_argument for a bad problem,
+  // instead, has `start` evaluated first, so its result is never worse than `start`.
+  // `gradient` is required by the LD_ algorithms and ignored by the others. Throws std::invalid_argument for a bad problem,
   // a start of the wrong size, a missing gradient, or what NLopt rejects; rethrows what
   // the cost threw.
   Result Minimize(const BoxProblem& problem, std::vector<double> start,
