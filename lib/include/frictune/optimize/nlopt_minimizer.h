@@ -50,9 +50,9 @@ class NloptMinimizer {
 
   // Starts from `start` (moved into the box); a global algorithm, which samples the box
   // instead, has `start` evaluated first, so its result is never worse than `start`.
-  // `gradient` is required by the LD_ algorithms and ignored by the others. Throws std::invalid_argument for a bad problem,
-  // a start of the wrong size, a missing gradient, or what NLopt rejects; rethrows what
-  // the cost threw.
+  // `gradient` is required by the LD_ algorithms and ignored by the others. Throws
+  // std::invalid_argument for a bad problem, a start of the wrong size, a missing
+  // gradient, or what NLopt rejects; rethrows what the cost threw.
   Result Minimize(const BoxProblem& problem, std::vector<double> start,
                   const CostAndGradient& gradient = nullptr) const;
 
