@@ -70,4 +70,11 @@ int BoxProblem::Blocks() const {
   return *std::max_element(block_of.begin(), block_of.end()) + 1;
 }
 
+std::vector<double> ToSearchCoordinates(std::vector<double> x, const std::vector<bool>& log_scale) {
+  for (std::size_t j = 0; j < log_scale.size(); ++j) {
+    if (log_scale[j]) x[j] = std::log(x[j]);
+  }
+  return x;
+}
+
 }  // namespace frictune

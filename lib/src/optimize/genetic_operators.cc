@@ -46,17 +46,13 @@ GeneLayout::GeneLayout(const std::vector<double>& point_lower,
                        const std::vector<bool>& log_scale)
     : dimension(static_cast<int>(point_lower.size())),
       block_of(std::move(block_of)),
-      lower(point_lower),
-      upper(point_upper),
+      lower(ToSearchCoordinates(point_lower, log_scale)),
+      upper(ToSearchCoordinates(point_upper, log_scale)),
       slot(dimension) {
   for (int j = 0; j < dimension; ++j) {
     const bool log = !log_scale.empty() && log_scale[j];
     slot[j] = log ? dimension + log_genes++ : j;
-    if (log) {
-      log_gene.push_back(j);
-      lower[j] = std::log(lower[j]);
-      upper[j] = std::log(upper[j]);
-    }
+    if (log) log_gene.push_back(j);
   }
 }
 

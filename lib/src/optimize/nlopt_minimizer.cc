@@ -46,8 +46,8 @@ struct OptDeleter {
 };
 using Opt = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
 
-// The problem's variables as NLopt moves them: z = ln x for a variable on the log scale
-// (BoxProblem::log_scale), z = x otherwise.
+// The problem's variables as NLopt moves them, z of ToSearchCoordinates: z = ln x for a
+// variable on the log scale (BoxProblem::log_scale), z = x otherwise.
 struct Coordinates {
   std::vector<int> log;  // the variables on the log scale
 
@@ -55,10 +55,6 @@ struct Coordinates {
     for (int j = 0; j < static_cast<int>(problem.log_scale.size()); ++j) {
       if (problem.log_scale[j]) log.push_back(j);
     }
-  }
-  std::vector<double> ToSearch(std::vector<double> x) const {
-    for (int j : log) x[j] = std::log(x[j]);
-    return x;
   }
   // x of z, into `x`.
   void FromSearch(const double* z, std::vector<double>* x) const {
@@ -190,9 +186,9 @@ NloptMinimizer::Result NloptMinimizer::Minimize(const BoxProblem& problem,
   }
   const auto started = std::chrono::steady_clock::now();
   const Coordinates coordinates(problem);
-  const std::vector<double> lower = coordinates.ToSearch(problem.lower);
-  const std::vector<double> upper = coordinates.ToSearch(problem.upper);
-  std::vector<double> z = coordinates.ToSearch(std::move(start));
+  const std::vector<double> lower = ToSearchCoordinates(problem.lower, problem.log_scale);
+  const std::vector<double> upper = ToSearchCoordinates(problem.upper, problem.log_scale);
+  std::vector<double> z = ToSearchCoordinates(std::move(start), problem.log_scale);
 
   Callback callback;
   callback.problem = &problem;

@@ -45,6 +45,10 @@ struct BoxProblem {
   void Validate() const;
 };
 
+// The coordinates a minimiser moves for the values `x` of a problem's variables: ln x_j
+// for a variable on the log scale (log_scale[j]; empty: none), x_j otherwise.
+std::vector<double> ToSearchCoordinates(std::vector<double> x, const std::vector<bool>& log_scale);
+
 // What a minimiser returns: the best point, its cost, and how it got there.
 struct MinimizeResult {
   std::vector<double> x;
