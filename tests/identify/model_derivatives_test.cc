@@ -7,6 +7,7 @@
 #include <random>
 
 #include "frictune/identify/objective.h"
+#include "frictune/optimize/box_problem.h"
 #include "test_problems.h"
 
 namespace frictune {
@@ -27,7 +28,9 @@ class ModelDerivativesTest : public ::testing::Test {
 
   std::vector<double> RandomPoint(std::mt19937_64* rng) const {
     const ParameterLayout layout = model_.Layout(DataScale{});
-    const std::vector<double> lo = layout.ToSearch(bounds_.lower), hi = layout.ToSearch(bounds_.upper);
+    const std::vector<bool> log_scaled = layout.LogScaled();
+    const std::vector<double> lo = ToSearchCoordinates(bounds_.lower, log_scaled),
+                              hi = ToSearchCoordinates(bounds_.upper, log_scaled);
     std::vector<double> z(lo.size()), x(lo.size());
     // Log-uniform speeds cover the decades of the box; the rest uniform.
     for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(*rng);

@@ -137,14 +137,6 @@ void ParameterLayout::ApplyBound(const std::string& assignment, ParameterBounds*
   bounds->upper[i] = ParseBound(assignment.substr(colon + 1), assignment);
 }
 
-std::vector<double> ParameterLayout::ToSearch(const std::vector<double>& params) const {
-  std::vector<double> z(params);
-  for (int i = 0; i < size(); ++i) {
-    if (specs_[i].scale == SearchScale::kLog) z[i] = std::log(params[i]);
-  }
-  return z;
-}
-
 std::vector<bool> ParameterLayout::LogScaled() const {
   std::vector<bool> log(specs_.size());
   for (int i = 0; i < size(); ++i) log[i] = specs_[i].scale == SearchScale::kLog;

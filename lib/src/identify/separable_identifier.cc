@@ -14,6 +14,7 @@
 #include <boost/math/tools/minima.hpp>
 
 #include "frictune/identify/bounded_least_squares.h"
+#include "frictune/optimize/box_problem.h"
 
 namespace frictune {
 namespace {
@@ -235,8 +236,9 @@ Fit SeparableIdentifier::Identify(const IdentifyProblem& problem) const {
   layout.Validate(problem.bounds);
   const auto started = std::chrono::steady_clock::now();
   const ModelData& data = *problem.data;
-  const std::vector<double> lower_search = layout.ToSearch(problem.bounds.lower);
-  const std::vector<double> upper_search = layout.ToSearch(problem.bounds.upper);
+  const std::vector<bool> log_scaled = layout.LogScaled();
+  const std::vector<double> lower_search = ToSearchCoordinates(problem.bounds.lower, log_scaled);
+  const std::vector<double> upper_search = ToSearchCoordinates(problem.bounds.upper, log_scaled);
   std::vector<double> params = layout.InitialPoint(problem.bounds);
   const std::vector<bool> fitted = FittedParameters(layout, data);
 

@@ -92,9 +92,8 @@ class ParameterLayout {
   // Sets one parameter's bounds from "NAME=LOWER:UPPER" (the --bound option).
   void ApplyBound(const std::string& assignment, ParameterBounds* bounds) const;
 
-  // Search coordinates: z = ln p on a log scale, z = p otherwise.
-  std::vector<double> ToSearch(const std::vector<double>& params) const;
-  // Which parameters are searched on the log scale, as BoxProblem::log_scale takes them.
+  // Which parameters are searched on the log scale, as BoxProblem::log_scale takes them
+  // (ToSearchCoordinates gives a point's search coordinates from it).
   std::vector<bool> LogScaled() const;
   // Cost groups for a minimiser that re-evaluates only the groups a point changed
   // (BoxProblem::block_of): {positive -> 0, negative -> 1} when no parameter is shared,
