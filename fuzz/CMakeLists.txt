@@ -77,6 +77,7 @@ add_library(frictune_scenarios STATIC
   ${lib}/src/control/pid.cc
   ${lib}/src/control/sliding_mode.cc
   ${lib}/src/control/terminal_sliding_mode.cc
+  ${lib}/src/optimize/box_problem.cc
   ${lib}/src/optimize/worker_team.cc
   ${lib}/src/plant/disturbance.cc
   ${lib}/src/plant/equilibrator.cc
