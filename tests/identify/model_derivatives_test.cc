@@ -35,7 +35,7 @@ class ModelDerivativesTest : public ::testing::Test {
     // Log-uniform speeds cover the decades of the box; the rest uniform.
     for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(*rng);
     for (std::size_t i = 0; i < z.size(); ++i) {
-      x[i] = layout[static_cast<int>(i)].scale == SearchScale::kLog ? std::exp(z[i]) : z[i];
+      x[i] = log_scaled[i] ? std::exp(z[i]) : z[i];
     }
     return x;
   }
